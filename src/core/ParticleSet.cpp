@@ -15,7 +15,7 @@ const char* kindName(ParticleKind kind) {
 }
 
 void ParticleSet::add(const Vec2& p, ParticleKind k, const Vec2& v, int fiber) {
-  id.push_back(static_cast<int>(position.size()));
+  id.push_back(nextId++);
   position.push_back(p);
   velocity.push_back(v);
   pressure.push_back(0.0);
@@ -60,6 +60,28 @@ void ParticleSet::reorder(const std::vector<int>& order) {
   permute(wallNormal, order);
   permute(wallDepth, order);
   permute(wallSlip, order);
+}
+
+void ParticleSet::removeIf(const std::vector<bool>& remove) {
+  std::vector<int> kept;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (!remove[i]) kept.push_back(static_cast<int>(i));
+  const auto shrink = [&](auto& values) {
+    permute(values, kept);
+    values.resize(kept.size());
+  };
+  shrink(position);
+  shrink(velocity);
+  shrink(pressure);
+  shrink(pnd);
+  shrink(kind);
+  shrink(fiberId);
+  shrink(freeSurface);
+  shrink(carriesPressure);
+  shrink(id);
+  shrink(wallNormal);
+  shrink(wallDepth);
+  shrink(wallSlip);
 }
 
 }  // namespace fibermps

@@ -39,6 +39,7 @@ struct ParticleSet {
   std::vector<Vec2> wallNormal;
   std::vector<double> wallDepth;
   std::vector<std::uint8_t> wallSlip;  // 1: free-slip wall, left out of the viscous term
+  int nextId = 0;                      // ids are never reused, also after removeIf
 
   std::size_t size() const { return position.size(); }
   void add(const Vec2& p, ParticleKind k, const Vec2& v = Vec2::Zero(), int fiber = -1);
@@ -46,6 +47,8 @@ struct ParticleSet {
   std::size_t count(ParticleKind k) const;
   // Permutes every array: particle i of the result is particle order[i] of before.
   void reorder(const std::vector<int>& order);
+  // Drops the particles for which remove[i] is set; the others keep their ids.
+  void removeIf(const std::vector<bool>& remove);
 };
 
 }  // namespace fibermps

@@ -30,6 +30,12 @@ struct RunSummary {
   double maxPndDeviation = 0.0;  // max |n - n0| / n0 over interior movable particles
   double peakMemoryMiB = 0.0;
   long framesWritten = 0;
+  // Fibers (only present when the scene has them).
+  std::size_t fibers = 0;
+  int maxFiberContacts = 0;        // most touching contact points at one step
+  double maxOutOfPlane = 0.0;      // Bullet's largest z drift (should stay 0)
+  std::vector<double> jefferyPeriods;         // per fiber, s (0: not yet half a turn)
+  std::vector<double> jefferyAspectRatios;    // r_e from the period
   std::string status = "ok";     // ok | invalid | unstable | error
   std::string message;
   int exitCode = 0;

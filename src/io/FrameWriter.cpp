@@ -17,6 +17,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "io/AtomicFile.h"
+#include "io/VtpSeries.h"
 
 namespace fibermps {
 namespace {
@@ -74,44 +75,15 @@ void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fie
     addScalar<vtkUnsignedCharArray>(poly, "free_surface", n,
                                     [&](std::size_t i) { return p.freeSurface[i]; });
 
-  const std::string temporary = path + ".tmp.vtp";
-  auto writer = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  writer->SetFileName(temporary.c_str());
-  writer->SetInputData(poly);
-  writer->SetDataModeToBinary();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw std::runtime_error("cannot write frame " + temporary);
-  std::error_code ec;
-  std::filesystem::rename(temporary, path, ec);
-  if (ec) throw std::runtime_error("cannot rename " + temporary + " to " + path + ": " + ec.message());
+  writePolyDataFile(poly, path);
 }
 
 FrameWriter::FrameWriter(std::string outputDir, std::vector<std::string> fields)
-    : dir_(std::move(outputDir)), fields_(std::move(fields)) {
-  std::filesystem::create_directories(std::filesystem::path(dir_) / "frames");
-}
+    : series_(std::move(outputDir), "frames", "frame"), fields_(std::move(fields)) {}
 
 void FrameWriter::write(const ParticleSet& particles, double time) {
-  char name[64];
-  std::snprintf(name, sizeof name, "frames/frame_%06ld.vtp", framesWritten());
-  writeParticlesVtp(particles, fields_, (std::filesystem::path(dir_) / name).string());
-  times_.push_back(time);
-  files_.push_back(name);
-  writeCollection();
-}
-
-void FrameWriter::writeCollection() const {
-  std::ostringstream xml;
-  xml.precision(17);
-  xml << "<?xml version=\"1.0\"?>\n"
-      << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      << "  <Collection>\n";
-  for (std::size_t k = 0; k < times_.size(); ++k)
-    xml << "    <DataSet timestep=\"" << times_[k] << "\" group=\"\" part=\"0\" file=\""
-        << files_[k] << "\"/>\n";
-  xml << "  </Collection>\n</VTKFile>\n";
-  const std::string path = (std::filesystem::path(dir_) / "frames.pvd").string();
-  if (!writeFileAtomically(path, xml.str())) throw std::runtime_error("cannot write " + path);
+  writeParticlesVtp(particles, fields_, series_.nextPath());
+  series_.added(time);
 }
 
 }  // namespace fibermps

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/ParticleSet.h"
+#include "io/VtpSeries.h"
 
 namespace fibermps {
 
@@ -15,15 +16,11 @@ class FrameWriter {
   FrameWriter(std::string outputDir, std::vector<std::string> fields);
   // Throws std::runtime_error when a file cannot be written.
   void write(const ParticleSet& particles, double time);
-  long framesWritten() const { return static_cast<long>(times_.size()); }
+  long framesWritten() const { return series_.size(); }
 
  private:
-  void writeCollection() const;
-
-  std::string dir_;
+  VtpSeries series_;
   std::vector<std::string> fields_;
-  std::vector<double> times_;
-  std::vector<std::string> files_;
 };
 
 // Writes one particle set to a .vtp file (atomically); used by FrameWriter.

@@ -1,0 +1,69 @@
+#pragma once
+// Fibers as rigid lines of particles (paper Eq. 9-10): the state that the fluid step, the
+// rigid stage and the output share. Particle k of a fiber (k = particle id - firstId) sits
+// at centre + (k - (count - 1) / 2) l0 (cos angle, sin angle).
+#include <cmath>
+#include <vector>
+
+#include "core/Vec2.h"
+
+namespace fibermps {
+
+struct Fiber {
+  int firstId = 0;            // particle id of its first particle; the ids are consecutive
+  int count = 0;              // particles in the fiber (its aspect ratio)
+  Vec2 centre = Vec2::Zero(); // centre of gravity, m (inside the domain)
+  double angle = 0.0;         // rad from x, continuous in time (not wrapped)
+  Vec2 velocity = Vec2::Zero();
+  double angularVelocity = 0.0;
+  int contacts = 0;           // touching contact points with other fibers and walls
+};
+
+struct FiberSet {
+  double density = 0.0;   // kg/m^3
+  double spacing = 0.0;   // l0, m
+  double friction = 0.0;  // Coulomb coefficient in fiber contacts
+  // Hydrodynamic lever, in l0: in the implicit viscous solve a fiber particle meets each
+  // neighbour this far out from its centre, towards the neighbour. A fiber one particle
+  // thick that meets the fluid at its particle centres (0) gets no torque from the shear
+  // when it lies along the flow and locks at a small angle; at the geometric surface (0.5)
+  // it turns 4x too fast there (that solve has no incompressibility). The aligned rotation
+  // rate scales as lever / N^2, Jeffery's as 1 / N^2, so one value serves every aspect
+  // ratio: 0.15, set on the aspect-4 orbit (0.1: r_e 8.8, 0.2: 3.0); see scenes/README.md.
+  double lever = 0.15;
+  std::vector<Fiber> fibers;
+
+  bool empty() const { return fibers.empty(); }
+  std::size_t size() const { return fibers.size(); }
+  Vec2 axis(const Fiber& f) const { return Vec2(std::cos(f.angle), std::sin(f.angle)); }
+  // Position of particle k relative to the centre at the fiber's current angle.
+  double along(const Fiber& f, int k) const { return (k - 0.5 * (f.count - 1)) * spacing; }
+  Vec2 offset(const Fiber& f, int k) const { return along(f, k) * axis(f); }
+  double length(const Fiber& f) const { return (f.count - 1) * spacing; }
+  // Per metre of depth, like every mass here: a particle is an l0 x l0 square.
+  double particleMass() const { return density * spacing * spacing; }
+  double mass(const Fiber& f) const { return f.count * particleMass(); }
+  // Eq. 10: point masses at the particle centres.
+  double inertia(const Fiber& f) const {
+    double sum = 0.0;
+    for (int k = 0; k < f.count; ++k) sum += along(f, k) * along(f, k);
+    return particleMass() * sum;
+  }
+};
+
+// A straight piece of wall that fibers collide with: the surface from a to b, the
+// material behind it (away from normal, which points into the fluid) `thickness` deep.
+struct WallSlab {
+  Vec2 a = Vec2::Zero(), b = Vec2::Zero();
+  Vec2 normal = Vec2::Zero();
+  double thickness = 0.0;
+};
+
+// Angle in degrees folded into [0, 180): a fiber has no head or tail.
+inline double foldedAngleDegrees(double radians) {
+  double deg = std::fmod(radians * 180.0 / M_PI, 180.0);
+  if (deg < 0) deg += 180.0;
+  return deg >= 180.0 ? 0.0 : deg;
+}
+
+}  // namespace fibermps

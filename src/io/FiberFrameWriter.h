@@ -1,0 +1,25 @@
+#pragma once
+// Fiber frames: DIR/fibers.pvd and DIR/fibers/fibers_NNNNNN.vtp, one line cell per fiber
+// from end to end (its full length, N l0), with cell data fiber_id, angle (degrees from x
+// in [0, 180)), angular_velocity (rad/s, counter-clockwise positive) and contacts.
+#include <string>
+
+#include "core/FiberSet.h"
+#include "io/VtpSeries.h"
+
+namespace fibermps {
+
+class FiberFrameWriter {
+ public:
+  explicit FiberFrameWriter(std::string outputDir);
+  // Throws std::runtime_error when a file cannot be written.
+  void write(const FiberSet& fibers, double time);
+  long framesWritten() const { return series_.size(); }
+
+ private:
+  VtpSeries series_;
+};
+
+void writeFibersVtp(const FiberSet& fibers, const std::string& path);
+
+}  // namespace fibermps
