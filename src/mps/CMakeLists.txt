@@ -12,5 +12,6 @@ add_library(fibermps_mps
   StokesPressure.cpp
   TimeStep.cpp
   ViscosityExplicit.cpp
-  ViscosityImplicit.cpp)
+  ViscosityImplicit.cpp
+  ViscosityImplicitFibers.cpp)
 target_link_libraries(fibermps_mps PUBLIC fibermps_core PRIVATE CHOLMOD::CHOLMOD)

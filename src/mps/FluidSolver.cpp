@@ -89,7 +89,7 @@ StepOutcome FluidSolver::step(double dt) {
     ScopedStageTimer t(timers_, "predictor");
     const double nu = settings_.fluid.kinematicViscosity();
     if (!implicitStep) {
-      predictExplicitViscosity(particles_, nb, nu, settings_.gravity, dt, scratch_);
+      predictExplicitViscosity(particles_, nb, settings_, dt, scratch_);
       ++stats_.explicitViscositySteps;
     } else {
       const ImplicitViscosityReport report =
@@ -141,7 +141,7 @@ StepOutcome FluidSolver::step(double dt) {
   }
   {
     ScopedStageTimer t(timers_, "correction");
-    correctWithPressureGradient(particles_, nb, density, dt, scratch_);
+    correctWithPressureGradient(particles_, nb, settings_, dt, scratch_);
     applyCollisionGuard(particles_, nb, settings_.collision, dt, scratch_);
     if (withStokes)  // the pressure of the fluid is P + Q
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);

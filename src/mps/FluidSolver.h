@@ -51,6 +51,9 @@ class FluidSolver {
   const SolverSettings& settings() const { return settings_; }
   long stepCount() const { return steps_; }
   InflowEmitter* emitter() { return emitter_.get(); }
+  // Fibers to keep rigid inside the implicit viscous solve (the rigid stage runs after
+  // step(); see app/Simulation). fibers must outlive the solver.
+  void setFibers(const FiberSet* fibers) { implicitViscosity_.setFibers(fibers, settings_.fluid.density); }
 
  private:
   void searchNeighbours();

@@ -4,8 +4,8 @@
 
 namespace fibermps {
 
-void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb, double density,
-                          std::vector<Vec2>& out) {
+void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
+                          const SolverSettings& settings, std::vector<Vec2>& out) {
   const int n = static_cast<int>(particles.size());
   const auto carriesPressure = [&](int j) { return particles.carriesPressure[j] != 0; };
   out.assign(n, Vec2::Zero());
@@ -15,13 +15,13 @@ void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
     forEachNeighbour(nb, i, carriesPressure, [&](int j, const Vec2&, double, double) {
       minimum = std::min(minimum, particles.pressure[j]);
     });
-    out[i] = (-1.0 / density) * gradientAt(nb, i, particles.pressure, minimum, carriesPressure);
+    out[i] = (-1.0 / settings.densityOf(particles.kind[i])) * gradientAt(nb, i, particles.pressure, minimum, carriesPressure);
   }
 }
 
-void correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb, double density,
-                                 double dt, std::vector<Vec2>& acceleration) {
-  pressureAcceleration(particles, nb, density, acceleration);
+void correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
+                                 const SolverSettings& settings, double dt, std::vector<Vec2>& acceleration) {
+  pressureAcceleration(particles, nb, settings, acceleration);
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (!isMovable(particles.kind[i])) continue;
     particles.velocity[i] += dt * acceleration[i];

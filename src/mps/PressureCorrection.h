@@ -6,14 +6,16 @@
 
 #include "core/ParticleSet.h"
 #include "mps/Operators.h"
+#include "mps/Settings.h"
 
 namespace fibermps {
 
-// -(1/rho) <grad P> (minimum-pressure form) for every movable particle, zero for others.
-void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb, double density,
-                          std::vector<Vec2>& out);
+// -(1/rho_i) <grad P> (minimum-pressure form) for every movable particle, zero for others;
+// rho_i is the fiber density for fiber particles, so a fiber gets the right acceleration.
+void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
+                          const SolverSettings& settings, std::vector<Vec2>& out);
 
-void correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb, double density,
-                                 double dt, std::vector<Vec2>& scratch);
+void correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
+                                 const SolverSettings& settings, double dt, std::vector<Vec2>& scratch);
 
 }  // namespace fibermps

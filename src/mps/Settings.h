@@ -3,6 +3,7 @@
 // nothing (scenes/README.md documents each one).
 #include <string>
 
+#include "core/ParticleSet.h"
 #include "core/Vec2.h"
 #include "mps/InflowEmitter.h"
 
@@ -60,6 +61,11 @@ struct SolverSettings {
   StabilitySettings stability;
   InflowSettings inflow;
   Vec2 gravity = Vec2::Zero();
+  double fiberDensity = 2540.0;  // kg/m^3, of the particles of ParticleKind::Fiber
+  // Density of a movable particle of this kind.
+  double densityOf(ParticleKind kind) const {
+    return kind == ParticleKind::Fiber ? fiberDensity : fluid.density;
+  }
 };
 
 }  // namespace fibermps

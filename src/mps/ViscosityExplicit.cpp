@@ -4,22 +4,23 @@
 
 namespace fibermps {
 
-void predictExplicitViscosity(ParticleSet& particles, const Neighbourhood& nb, double nu,
-                              const Vec2& gravity, double dt, std::vector<Vec2>& acceleration) {
+void predictExplicitViscosity(ParticleSet& particles, const Neighbourhood& nb,
+                              const SolverSettings& settings, double dt, std::vector<Vec2>& acceleration) {
+  const double mu = settings.fluid.viscosity;
   const int n = static_cast<int>(particles.size());
   acceleration.assign(n, Vec2::Zero());
   const double c = 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     Vec2 laplacian = Vec2::Zero();
-    if (nu > 0.0) {
+    if (mu > 0.0) {
       // Eq. 4, walls entering with their prescribed velocity extrapolated for no-slip.
       forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double, double w) {
         const Vec2 du = particles.velocity[j] - particles.velocity[i];
         laplacian += isMovable(particles.kind[j]) ? w * du : (w * noSlipFactor(particles, j, r, nb.kernel.l0)) * du;
       });
     }
-    acceleration[i] = gravity + nu * c * laplacian;
+    acceleration[i] = settings.gravity + (mu / settings.densityOf(particles.kind[i])) * c * laplacian;
   }
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;

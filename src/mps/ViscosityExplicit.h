@@ -1,13 +1,14 @@
 #pragma once
 // Predictor with explicit viscosity (the paper's scheme, Koshizuka 1998):
 // u* = u + dt (nu <lap u> + g), r* = r + dt u*, for movable particles.
-// Stable for dt <= ~0.25 l0^2 / nu.
+// Stable for dt <= ~0.25 l0^2 / nu. Fiber particles use the fiber density (nu = mu / rho_f).
 #include "core/ParticleSet.h"
 #include "mps/Operators.h"
+#include "mps/Settings.h"
 
 namespace fibermps {
 
-void predictExplicitViscosity(ParticleSet& particles, const Neighbourhood& nb, double nu,
-                              const Vec2& gravity, double dt, std::vector<Vec2>& scratch);
+void predictExplicitViscosity(ParticleSet& particles, const Neighbourhood& nb,
+                              const SolverSettings& settings, double dt, std::vector<Vec2>& scratch);
 
 }  // namespace fibermps

@@ -11,6 +11,7 @@ ImplicitViscosityReport ImplicitViscosity::predict(ParticleSet& particles, const
                                                    double nu, const Vec2& gravity, double dt,
                                                    const std::vector<Vec2>* extra,
                                                    const std::vector<Vec2>* start) {
+  if (fibers_) return predictWithFibers(particles, nb, nu, gravity, dt, extra, start);
   const int n = static_cast<int>(particles.size());
   unknownOf_.assign(n, -1);
   particleOf_.clear();
