@@ -8,6 +8,10 @@
 
 namespace fibermps {
 
+namespace {
+constexpr double kContactThreshold = 0.15;
+}
+
 struct BulletWorld2D::Impl {
   double unit;  // metres per Bullet length unit
   btDefaultCollisionConfiguration configuration;
@@ -17,12 +21,26 @@ struct BulletWorld2D::Impl {
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<std::unique_ptr<btRigidBody>> statics;
+  std::vector<std::unique_ptr<btRigidBody>> ghosts;
 
   explicit Impl(double unitLength) : unit(unitLength) {
     world.setGravity(btVector3(0, 0, 0));  // Bullet's default is (0, -10, 0)
+    // Overlap deeper than 2 % of a spacing is removed by moving bodies apart (split
+    // impulse), which adds no velocity; shallower overlap by impulses, which keep linear
+    // and angular momentum exactly (moving bodies apart does not: with a threshold of 0 a
+    // glancing hit lost 1.7e-4 of its angular momentum, with -0.02 below 1e-12).
+    world.getSolverInfo().m_splitImpulse = 1;
+    world.getSolverInfo().m_splitImpulsePenetrationThreshold = -0.02;
+    // Contact points (speculative ones included) are made within this fraction of a
+    // shape's size (Bullet's default 0.02: 0.04 spacings for a 4-particle fiber, so a fiber
+    // moving 0.2 spacings per step reached a wall before any contact existed).
+    gContactBreakingThreshold = kContactThreshold;
   }
   ~Impl() {
     for (auto& body : bodies) world.removeRigidBody(body.get());
+    for (auto& body : statics) world.removeRigidBody(body.get());
+    for (auto& body : ghosts) world.removeRigidBody(body.get());
   }
 };
 
@@ -47,13 +65,101 @@ int BulletWorld2D::addRod(const RigidPose& pose, double length, double radius, d
   body->setAngularFactor(btVector3(0, 0, 1));
   body->setActivationState(DISABLE_DEACTIVATION);  // slow fibers must not fall asleep
   body->setRestitution(0);
+  body->setFlags(0);  // no gyroscopic term: rotation is about z, a principal axis
   // The factors do not filter set*Velocity: give planar values only.
   body->setLinearVelocity(btVector3(pose.velocity.x() / u, pose.velocity.y() / u, 0));
   body->setAngularVelocity(btVector3(0, 0, pose.angularVelocity));
+  body->setUserIndex(static_cast<int>(impl_->bodies.size()));
   impl_->world.addRigidBody(body.get());
   impl_->shapes.push_back(std::move(shape));
   impl_->bodies.push_back(std::move(body));
   return static_cast<int>(impl_->bodies.size()) - 1;
+}
+
+void BulletWorld2D::addStaticBox(const Vec2& centre, const Vec2& halfExtents, double angle) {
+  const double u = impl_->unit;
+  auto shape = std::make_unique<btBoxShape>(btVector3(halfExtents.x() / u, halfExtents.y() / u, 1.0));
+  btTransform transform;
+  transform.setIdentity();
+  transform.setOrigin(btVector3(centre.x() / u, centre.y() / u, 0));
+  transform.setRotation(btQuaternion(btVector3(0, 0, 1), angle));
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+  info.m_startWorldTransform = transform;
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setRestitution(0);
+  body->setFriction(1.0);  // the fiber's own value then decides
+  body->setUserIndex(-1);  // not a fiber
+  impl_->world.addRigidBody(body.get());
+  impl_->shapes.push_back(std::move(shape));
+  impl_->statics.push_back(std::move(body));
+}
+
+int BulletWorld2D::addGhostRod(double length, double radius) {
+  const double u = impl_->unit;
+  auto shape = std::make_unique<btCapsuleShapeX>(radius / u, length / u);
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  body->setActivationState(DISABLE_DEACTIVATION);
+  body->setRestitution(0);
+  body->setUserIndex(-1);
+  impl_->world.addRigidBody(body.get());
+  impl_->shapes.push_back(std::move(shape));
+  impl_->ghosts.push_back(std::move(body));
+  return static_cast<int>(impl_->ghosts.size()) - 1;
+}
+
+void BulletWorld2D::setGhostPose(int ghost, const RigidPose& pose) {
+  const double u = impl_->unit;
+  btRigidBody& b = *impl_->ghosts[ghost];
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(btVector3(pose.position.x() / u, pose.position.y() / u, 0));
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), pose.angle));
+  b.setWorldTransform(t);
+  b.setInterpolationWorldTransform(t);
+  // A kinematic body's velocity enters its contacts.
+  b.setLinearVelocity(btVector3(pose.velocity.x() / u, pose.velocity.y() / u, 0));
+  b.setAngularVelocity(btVector3(0, 0, pose.angularVelocity));
+  b.setInterpolationLinearVelocity(b.getLinearVelocity());
+  b.setInterpolationAngularVelocity(b.getAngularVelocity());
+}
+
+void BulletWorld2D::setFriction(int body, double friction) { impl_->bodies[body]->setFriction(friction); }
+
+void BulletWorld2D::enableSweptCollision(int body, double radius) {
+  const double r = radius / impl_->unit;
+  impl_->bodies[body]->setCcdMotionThreshold(0.5 * r);
+  impl_->bodies[body]->setCcdSweptSphereRadius(0.8 * r);
+}
+
+void BulletWorld2D::teleport(int body, const Vec2& position) {
+  const double u = impl_->unit;
+  btRigidBody& b = *impl_->bodies[body];
+  btTransform t = b.getWorldTransform();
+  t.setOrigin(btVector3(position.x() / u, position.y() / u, 0));
+  b.setWorldTransform(t);
+  b.setInterpolationWorldTransform(t);
+}
+
+// Contact points closer than this (Bullet units, i.e. spacings) count as touching: a
+// resting contact settles at a distance of about zero, slightly either side.
+constexpr double kTouching = 0.01;
+
+void BulletWorld2D::contactCounts(std::vector<int>& counts) const {
+  counts.assign(impl_->bodies.size(), 0);
+  btDispatcher& dispatcher = *impl_->world.getDispatcher();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    int touching = 0;
+    for (int c = 0; c < manifold->getNumContacts(); ++c)
+      if (manifold->getContactPoint(c).getDistance() < kTouching) ++touching;
+    if (touching == 0) continue;
+    for (const btCollisionObject* object : {manifold->getBody0(), manifold->getBody1()}) {
+      const int index = object->getUserIndex();
+      if (index >= 0) counts[index] += touching;
+    }
+  }
 }
 
 void BulletWorld2D::applyForce(int body, const Vec2& force, double torque) {
@@ -63,7 +169,28 @@ void BulletWorld2D::applyForce(int body, const Vec2& force, double torque) {
   b.applyTorque(btVector3(0, 0, torque / (u * u)));
 }
 
-void BulletWorld2D::step(double dt) { impl_->world.stepSimulation(dt, 0); }
+void BulletWorld2D::step(double dt) {
+  // Fresh fiber-fiber contact points every step: a kept point keeps the normal it was made
+  // with while the bodies turn, and an impulse along a stale normal at points that no
+  // longer face each other breaks angular momentum (4.7e-3 of it in a glancing hit). Wall
+  // contacts keep their points: a fiber resting on a wall needs the several points a
+  // manifold gathers over steps, and a wall does not conserve momentum anyway.
+  btDispatcher& dispatcher = *impl_->world.getDispatcher();
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    if (manifold->getBody0()->getUserIndex() >= 0 && manifold->getBody1()->getUserIndex() >= 0)
+      manifold->clearManifold();
+  }
+  if (substeps_ <= 1) impl_->world.stepSimulation(dt, 0);
+  else impl_->world.stepSimulation(dt, substeps_, dt / substeps_);
+}
+
+void BulletWorld2D::applyImpulse(int body, const Vec2& impulse, double angularImpulse) {
+  const double u = impl_->unit;
+  btRigidBody& b = *impl_->bodies[body];
+  b.applyCentralImpulse(btVector3(impulse.x() / u, impulse.y() / u, 0));  // N s -> kg unit/s
+  b.applyTorqueImpulse(btVector3(0, 0, angularImpulse / (u * u)));
+}
 
 RigidPose BulletWorld2D::pose(int body) const {
   const double u = impl_->unit;

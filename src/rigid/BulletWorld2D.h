@@ -4,6 +4,7 @@
 // (e.g. l0) at this boundary: callers see SI units only. This header keeps Bullet out of
 // its includers.
 #include <memory>
+#include <vector>
 
 #include "core/Vec2.h"
 
@@ -26,17 +27,37 @@ class BulletWorld2D {
   // A rod of `length` between its end-circle centres and `radius`, as a capsule along
   // its own x axis; mass in kg and moment of inertia about z in kg m^2. Returns its index.
   int addRod(const RigidPose& pose, double length, double radius, double mass, double inertiaZ);
+  // A static box (for walls): centre, half extents along its own axes, rotation in rad.
+  void addStaticBox(const Vec2& centre, const Vec2& halfExtents, double angle);
+  // A kinematic copy of a rod, moved by setGhostPose: a fiber's image across a periodic
+  // seam, which pushes the fibers on the other side (ghosts do not collide with each other
+  // or with walls, and have no contacts of their own). Returns its index among ghosts.
+  int addGhostRod(double length, double radius);
+  void setGhostPose(int ghost, const RigidPose& pose);
+  // Coulomb friction of one body; a contact uses the product of its two bodies' values.
+  void setFriction(int body, double friction);
+  // Sweeps fast bodies against thin walls (continuous collision detection).
+  void enableSweptCollision(int body, double radius);
+  // Moves a body without changing its velocity (wrapping across a periodic seam).
+  void teleport(int body, const Vec2& position);
   void applyForce(int body, const Vec2& force, double torque);
-  // One internal Bullet step of exactly dt (no fixed-step interpolation).
+  void applyImpulse(int body, const Vec2& impulse, double angularImpulse);
+  // One Bullet step of exactly dt (no fixed-step interpolation), made of `substeps` equal
+  // internal steps (contacts are found again in each).
   void step(double dt);
+  void setSubsteps(int substeps) { substeps_ = substeps; }
   RigidPose pose(int body) const;
   int bodyCount() const;
+  // Touching contact points per dynamic body (within 1 % of a spacing; speculative points
+  // further apart are not counted); counts has bodyCount() entries afterwards.
+  void contactCounts(std::vector<int>& counts) const;
   // Largest |z|, |v_z|, |omega_x|, |omega_y| over all bodies (in SI units): should stay 0.
   double outOfPlaneDrift() const;
 
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
+  int substeps_ = 1;
 };
 
 }  // namespace fibermps

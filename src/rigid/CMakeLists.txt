@@ -1,2 +1,2 @@
-add_library(fibermps_rigid BulletWorld2D.cpp)
+add_library(fibermps_rigid BulletWorld2D.cpp FiberCoupler.cpp)
 target_link_libraries(fibermps_rigid PUBLIC fibermps_core PRIVATE Bullet::Bullet)

@@ -1,0 +1,131 @@
+#include "rigid/FiberCoupler.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rigid/BulletWorld2D.h"
+
+namespace fibermps {
+namespace {
+constexpr int kSubsteps = 4;
+}
+
+FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls, const Domain& domain)
+    : fibers_(fibers), domain_(domain), world_(std::make_unique<BulletWorld2D>(fibers.spacing)) {
+  // Bullet finds one contact point per capsule pair and step: fibers side by side, pushed
+  // together by the fluid every step, scissored into each other by 20 % of a diameter.
+  // Four substeps find the contact again as the fibers turn (dense pack: 0.72 -> 0.97).
+  world_->setSubsteps(kSubsteps);
+  const double radius = 0.5 * fibers.spacing;
+  // Contacts combine two bodies' friction as a product: sqrt on each gives the scene's
+  // value between fibers, and against walls (which carry 1).
+  const double friction = std::sqrt(fibers.friction);
+  for (const Fiber& f : fibers.fibers) {
+    RigidPose pose;
+    pose.position = f.centre;
+    pose.angle = f.angle;
+    pose.velocity = f.velocity;
+    pose.angularVelocity = f.angularVelocity;
+    const int body = world_->addRod(pose, fibers.length(f), radius, fibers.mass(f), fibers.inertia(f));
+    world_->setFriction(body, friction);
+    world_->enableSweptCollision(body, radius);
+  }
+  // Bullet has no periodic images: each fiber gets a kinematic ghost per periodic axis at
+  // its image on the far side, so fibers meet across the seam too.
+  for (int a = 0; a < 2; ++a) ghostsPerFiber_ += domain.periodic[a] ? 1 : 0;
+  for (const Fiber& f : fibers.fibers)
+    for (int g = 0; g < ghostsPerFiber_; ++g) world_->addGhostRod(fibers.length(f), radius);
+  for (const WallSlab& w : walls) {
+    // The slab reaches past the ends of its segment so that corners are closed.
+    const Vec2 along = (w.b - w.a).normalized();
+    const Vec2 centre = 0.5 * (w.a + w.b) - 0.5 * w.thickness * w.normal;
+    const Vec2 half(0.5 * (w.b - w.a).norm() + w.thickness, 0.5 * w.thickness);
+    world_->addStaticBox(centre, half, std::atan2(along.y(), along.x()));
+  }
+}
+
+FiberCoupler::~FiberCoupler() = default;
+
+void FiberCoupler::placeGhosts() {
+  for (std::size_t f = 0; f < fibers_.size(); ++f) {
+    const Fiber& fiber = fibers_.fibers[f];
+    int g = 0;
+    for (int a = 0; a < 2; ++a) {
+      if (!domain_.periodic[a]) continue;
+      RigidPose image;
+      image.position = fiber.centre;
+      const double middle = 0.5 * (domain_.lo[a] + domain_.hi[a]);
+      image.position[a] += fiber.centre[a] < middle ? domain_.length(a) : -domain_.length(a);
+      image.angle = fiber.angle;
+      image.velocity = fiber.velocity;
+      image.angularVelocity = fiber.angularVelocity;
+      world_->setGhostPose(static_cast<int>(f) * ghostsPerFiber_ + g++, image);
+    }
+  }
+}
+
+void FiberCoupler::apply(ParticleSet& particles, double dt) {
+  const std::size_t count = fibers_.size();
+  displacementSum_.assign(count, Vec2::Zero());
+  turnSum_.assign(count, 0.0);
+  // Eq. 11-12 from each particle's displacement relative to its rigid place at step k.
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const int f = particles.fiberId[i];
+    if (f < 0) continue;
+    const Fiber& fiber = fibers_.fibers[f];
+    const Vec2 r = fibers_.offset(fiber, particles.id[i] - fiber.firstId);
+    const Vec2 moved = domain_.minimumImage(particles.position[i] - (fiber.centre + r));
+    displacementSum_[f] += moved;
+    turnSum_[f] += r.x() * moved.y() - r.y() * moved.x();
+  }
+  for (std::size_t f = 0; f < count; ++f) {
+    const Fiber& fiber = fibers_.fibers[f];
+    const double mass = fibers_.mass(fiber), inertia = fibers_.inertia(fiber);
+    const Vec2 velocity = displacementSum_[f] / (fiber.count * dt);
+    const double angularVelocity = turnSum_[f] * fibers_.particleMass() / (inertia * dt);
+    // The force m (v' - v) / dt and torque I (omega' - omega) / dt, given as their impulse
+    // over the step so that every Bullet substep starts from the target velocity.
+    world_->applyImpulse(static_cast<int>(f), mass * (velocity - fiber.velocity),
+                         inertia * (angularVelocity - fiber.angularVelocity));
+  }
+  if (ghostsPerFiber_ > 0) placeGhosts();
+  world_->step(dt);
+  ++stats_.steps;
+  stats_.maxOutOfPlane = std::max(stats_.maxOutOfPlane, world_->outOfPlaneDrift());
+  world_->contactCounts(contacts_);
+
+  // Eq. 13 and 15: the new pose to the particles.
+  int contactsNow = 0;
+  for (std::size_t f = 0; f < count; ++f) {
+    Fiber& fiber = fibers_.fibers[f];
+    const RigidPose pose = world_->pose(static_cast<int>(f));
+    fiber.angle += std::remainder(pose.angle - fiber.angle, 2.0 * M_PI);
+    fiber.centre = pose.position;
+    fiber.velocity = pose.velocity;
+    fiber.angularVelocity = pose.angularVelocity;
+    fiber.contacts = contacts_[f];
+    contactsNow += contacts_[f];
+    Vec2 wrapped = fiber.centre;
+    domain_.wrap(wrapped);
+    if (wrapped != fiber.centre) {  // across a periodic seam: Bullet's body follows
+      world_->teleport(static_cast<int>(f), wrapped);
+      fiber.centre = wrapped;
+    }
+  }
+  stats_.maxContacts = std::max(stats_.maxContacts, contactsNow);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const int f = particles.fiberId[i];
+    if (f < 0) continue;
+    const Fiber& fiber = fibers_.fibers[f];
+    const Vec2 r = fibers_.offset(fiber, particles.id[i] - fiber.firstId);
+    // The body's velocity at the particle, not displacement / dt (Eq. 14): Bullet removes
+    // overlap by moving bodies without giving them velocity, and Eq. 14 would turn that
+    // move into velocity (it broke angular momentum by 1.7e-4 in a glancing hit).
+    particles.velocity[i] = fiber.velocity + fiber.angularVelocity * Vec2(-r.y(), r.x());
+    Vec2 p = fiber.centre + r;
+    domain_.wrap(p);
+    particles.position[i] = p;
+  }
+}
+
+}  // namespace fibermps

@@ -1,0 +1,50 @@
+#pragma once
+// The rigid stage of a step (paper Eq. 11-15, DESIGN.md "Rigid fibers and Bullet"): after
+// the fluid correction each fiber's particles have provisional positions. Their mean
+// displacement and their angular-momentum rotation give the target v' and omega'; these
+// become a force m (v' - v) / dt and a torque I (omega' - omega) / dt on the fiber's
+// Bullet body; Bullet steps once with the same dt and resolves fiber-fiber and fiber-wall
+// contact; the new pose is written back to the particles, and the body's velocity at each
+// particle becomes the particle's velocity (see apply() for why not displacement / dt).
+#include <memory>
+#include <vector>
+
+#include "core/Domain.h"
+#include "core/FiberSet.h"
+#include "core/ParticleSet.h"
+
+namespace fibermps {
+
+class BulletWorld2D;
+
+struct RigidStats {
+  long steps = 0;
+  int maxContacts = 0;         // most touching contact points at one step, all fibers
+  double maxOutOfPlane = 0.0;  // largest |z|, |v_z|, |omega_x|, |omega_y| seen (should be 0)
+};
+
+class FiberCoupler {
+ public:
+  FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls, const Domain& domain);
+  ~FiberCoupler();
+
+  // Provisional fiber particle positions in, rigid ones out (particles of other kinds are
+  // not touched). Updates the FiberSet.
+  void apply(ParticleSet& particles, double dt);
+  const RigidStats& stats() const { return stats_; }
+
+ private:
+  // Moves each fiber's ghosts to its images across the periodic seams.
+  void placeGhosts();
+
+  FiberSet& fibers_;
+  Domain domain_;
+  int ghostsPerFiber_ = 0;  // one per periodic axis
+  std::unique_ptr<BulletWorld2D> world_;
+  std::vector<Vec2> displacementSum_;
+  std::vector<double> turnSum_;
+  std::vector<int> contacts_;
+  RigidStats stats_;
+};
+
+}  // namespace fibermps
