@@ -24,12 +24,12 @@ fibermps_test(mps_test LABEL unit
   SOURCES unit/OperatorsTest.cpp unit/PressurePoissonTest.cpp unit/InflowEmitterTest.cpp
   LIBS fibermps_mps)
 fibermps_test(scene_test LABEL unit
-  SOURCES unit/SceneLoaderTest.cpp unit/GeometryTest.cpp LIBS fibermps_scene)
+  SOURCES unit/SceneLoaderTest.cpp unit/GeometryTest.cpp unit/FiberPlacementTest.cpp LIBS fibermps_scene)
 fibermps_test(io_test LABEL unit
   SOURCES unit/FrameWriterTest.cpp LIBS fibermps_io ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS io_test MODULES ${VTK_LIBRARIES})
 fibermps_test(rigid_test LABEL unit
-  SOURCES unit/BulletWorld2DTest.cpp LIBS fibermps_rigid)
+  SOURCES unit/BulletWorld2DTest.cpp unit/FiberCouplerTest.cpp LIBS fibermps_rigid)
 fibermps_test(analysis_test LABEL unit
   SOURCES unit/OrientationStatsTest.cpp LIBS fibermps_analysis)
 fibermps_test(cli_test LABEL unit
@@ -52,3 +52,7 @@ target_include_directories(bench_straight_path PRIVATE ${CMAKE_CURRENT_SOURCE_DI
 target_compile_definitions(bench_straight_path PRIVATE ${FIBERMPS_TEST_DEFINITIONS})
 fibermps_test(straight_path_test LABEL validation TIMEOUT 600
   SOURCES validation/StraightPathTest.cpp LIBS fibermps_app_lib)
+fibermps_test(jeffery_test LABEL validation TIMEOUT 900
+  SOURCES validation/JefferyTest.cpp LIBS fibermps_app_lib)
+fibermps_test(fiber_contact_test LABEL validation TIMEOUT 900
+  SOURCES validation/FiberContactTest.cpp LIBS fibermps_app_lib)

@@ -1,5 +1,5 @@
-add_library(fibermps_app_lib Runner.cpp ProgressLine.cpp)
-target_link_libraries(fibermps_app_lib PUBLIC fibermps_scene fibermps_io fibermps_analysis fibermps_mps)
+add_library(fibermps_app_lib Runner.cpp ProgressLine.cpp Simulation.cpp)
+target_link_libraries(fibermps_app_lib PUBLIC fibermps_scene fibermps_io fibermps_analysis fibermps_mps fibermps_rigid)
 
 add_executable(fibermps main.cpp)
 target_link_libraries(fibermps PRIVATE fibermps_app_lib)

@@ -10,10 +10,13 @@
 #include <sys/resource.h>
 
 #include "app/ProgressLine.h"
+#include "app/Simulation.h"
 #include "core/Kernel.h"
 #include "analysis/LineProbe.h"
 #include "io/AtomicFile.h"
+#include "io/FiberFrameWriter.h"
 #include "io/FrameWriter.h"
+#include "analysis/JefferyOrbit.h"
 #include "mps/FluidSolver.h"
 #include "mps/TimeStep.h"
 #include "scene/SummaryJson.h"
@@ -33,10 +36,13 @@ double peakMemoryMiB() {
 // Frames of an earlier run into the same folder would mix with this one's.
 void removeStaleFrames(const std::filesystem::path& dir) {
   std::error_code ec;
-  const auto frames = dir / "frames";
-  if (!std::filesystem::is_directory(frames, ec)) return;
-  for (const auto& entry : std::filesystem::directory_iterator(frames, ec))
-    if (entry.path().extension() == ".vtp") std::filesystem::remove(entry.path(), ec);
+  for (const char* series : {"frames", "fibers"}) {
+    const auto frames = dir / series;
+    if (!std::filesystem::is_directory(frames, ec)) continue;
+    for (const auto& entry : std::filesystem::directory_iterator(frames, ec))
+      if (entry.path().extension() == ".vtp") std::filesystem::remove(entry.path(), ec);
+  }
+  std::filesystem::remove(dir / "fibers.pvd", ec);
 }
 
 }  // namespace
@@ -68,6 +74,14 @@ std::string describeScene(const LoadedScene& loaded) {
       << (s.solver.pressure.source == PressureSource::Mixed ? "mixed" : "pnd") << " source), correction "
       << "with collision guard, output every " << s.output.every << " s (about "
       << static_cast<long>(std::ceil(s.solver.time.end / s.output.every - 1e-9)) + 1 << " frames).";
+  const FiberSet& fibers = loaded.geometry.fibers;
+  if (!fibers.empty())
+    out << " Fibers: " << fibers.size() << " of " << s.fibers.particlesPerFiber << " particles ("
+        << p.count(ParticleKind::Fiber) << " fiber particles, density " << fibers.density
+        << " kg/m^3), rigid in the implicit viscous solve (hydrodynamic lever " << fibers.lever
+        << " l0), rigid stage in Bullet against " << loaded.geometry.wallSlabs.size()
+        << " wall slabs (friction " << fibers.friction << ")"
+        << (s.jeffery.enabled ? "; Jeffery tracker writes jeffery.csv and jeffery.svg" : "") << ".";
   return out.str();
 }
 
@@ -84,11 +98,15 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
   summary.viscosityScheme = scene.solver.fluid.viscosityScheme;
   summary.pressureSolver = scene.solver.pressure.solver;
 
-  const std::unique_ptr<FluidSolver> fluidSolver = makeFluidSolver(loaded);
-  FluidSolver& solver = *fluidSolver;
+  Simulation simulation(loaded);
+  FluidSolver& solver = simulation.fluid();
   const Kernel& kernel = solver.kernel();
-  summary.stages = solver.stages();
+  summary.stages = simulation.stages();
   summary.stages.push_back("output");
+
+  summary.fibers = simulation.fibers().size();
+  std::unique_ptr<JefferyTracker> jeffery;
+  if (scene.jeffery.enabled) jeffery = std::make_unique<JefferyTracker>(scene.jeffery.shearRate, simulation.fibers());
 
   std::vector<LineProbe> probes;
   for (const LineProbeSpec& spec : scene.probes) probes.emplace_back(spec);
@@ -109,6 +127,23 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
         if (code == 0) code = 1;
         summary.message += "; cannot write " + path;
       }
+    }
+    if (jeffery) {
+      const std::string csvPath = (dir / "jeffery.csv").string(), svgPath = (dir / "jeffery.svg").string();
+      if (!writeFileAtomically(csvPath, jeffery->csv()) || !writeFileAtomically(svgPath, jeffery->svg())) {
+        if (code == 0) code = 1;
+        summary.message += "; cannot write " + csvPath + " or " + svgPath;
+      }
+      summary.jefferyPeriods.clear();
+      summary.jefferyAspectRatios.clear();
+      for (std::size_t f = 0; f < simulation.fibers().size(); ++f) {
+        summary.jefferyPeriods.push_back(jeffery->period(f));
+        summary.jefferyAspectRatios.push_back(effectiveAspectRatio(scene.jeffery.shearRate, jeffery->period(f)));
+      }
+    }
+    if (const FiberCoupler* rigid = simulation.rigid()) {
+      summary.maxFiberContacts = rigid->stats().maxContacts;
+      summary.maxOutOfPlane = rigid->stats().maxOutOfPlane;
     }
     const FluidStats& stats = solver.stats();
     summary.status = status;
@@ -135,9 +170,12 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     std::filesystem::create_directories(dir);
     removeStaleFrames(dir);
     FrameWriter frames(dir.string(), scene.output.fields);
+    std::unique_ptr<FiberFrameWriter> fiberFrames;
+    if (!simulation.fibers().empty()) fiberFrames = std::make_unique<FiberFrameWriter>(dir.string());
     const auto writeFrame = [&](double time) {
       ScopedStageTimer t(solver.timers(), "output");
       frames.write(particles, time);
+      if (fiberFrames) fiberFrames->write(simulation.fibers(), time);
       summary.framesWritten = frames.framesWritten();
     };
     std::signal(SIGINT, onInterrupt);
@@ -173,7 +211,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
                                       std::to_string(scene.solver.time.dtMin) + " s at t = " +
                                       std::to_string(time) + " s", 3);
       }
-      const StepOutcome outcome = solver.step(dt);
+      const StepOutcome outcome = simulation.step(dt);
       if (!outcome.ok) {
         progress.finish();
         summary.simulatedTime = time;
@@ -182,6 +220,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       }
       time += dt;
       if (std::abs(time - nextEvent) <= eps) time = nextEvent;
+      if (jeffery) jeffery->sample(time, simulation.fibers());
       if (!probes.empty()) {
         ScopedStageTimer t(solver.timers(), "output");
         for (LineProbe& probe : probes) probe.sample(particles, loaded.geometry.domain, time, dt);

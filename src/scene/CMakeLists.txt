@@ -1,4 +1,5 @@
 add_library(fibermps_scene
+  FiberPlacement.cpp
   Geometry.cpp
   JsonNode.cpp
   SceneLoader.cpp

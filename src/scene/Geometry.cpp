@@ -174,7 +174,7 @@ BuiltGeometry buildGeometry(const GeometrySpec& spec, double l0, SceneErrors& er
           continue;
         }
         if (!fluidKeys.insert(key(i, j)).second) continue;
-        out.particles.add(p, ParticleKind::Fluid, block.velocity);
+        out.particles.add(p, ParticleKind::Fluid, block.velocityAt(p));
         ++added;
       }
     }

@@ -4,6 +4,7 @@
 // particles with an empty lattice site next to them take part in the pressure solve
 // (ParticleKind::Wall); the ones behind them are dummies.
 #include "core/Domain.h"
+#include "core/FiberSet.h"
 #include "core/ParticleSet.h"
 #include "scene/Scene.h"
 #include "scene/SceneError.h"
@@ -14,6 +15,8 @@ struct BuiltGeometry {
   ParticleSet particles;
   Domain domain;
   std::vector<int> pistonIds;  // particle ids of the inflow piston
+  FiberSet fibers;             // empty unless the scene has fibers
+  std::vector<WallSlab> wallSlabs;  // what fibers collide with
 };
 
 BuiltGeometry buildGeometry(const GeometrySpec& spec, double l0, SceneErrors& errors);

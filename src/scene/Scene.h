@@ -25,6 +25,8 @@ struct FluidBlockSpec {
   std::string path;
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
   Vec2 velocity = Vec2::Zero();
+  Eigen::Matrix2d velocityGradient = Eigen::Matrix2d::Zero();  // u = velocity + G r
+  Vec2 velocityAt(const Vec2& p) const { return velocity + velocityGradient * p; }
 };
 
 struct GeometrySpec {
@@ -33,6 +35,37 @@ struct GeometrySpec {
   bool periodic[2] = {false, false};
   Vec2 periodLo = Vec2::Zero(), periodHi = Vec2::Zero();
   int pistonWall = -1;  // index in walls of the inflow piston, or -1
+};
+
+struct ExplicitFiberSpec {
+  std::string path;
+  Vec2 centre = Vec2::Zero();
+  double angleDeg = 0.0;
+};
+
+// Fibers placed at random in a region until a target area fraction of its fluid is fiber.
+struct FiberGenerateSpec {
+  std::string path;
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();
+  double volumeFraction = 0.0;
+  std::string orientation = "random";  // random | fixed | flow
+  double angleDeg = 0.0;               // for fixed
+};
+
+struct FiberSpec {
+  bool present = false;
+  double density = 2540.0;
+  int particlesPerFiber = 4;
+  double friction = 0.0;
+  double lever = 0.15;
+  std::vector<ExplicitFiberSpec> explicitFibers;
+  std::vector<FiberGenerateSpec> generate;
+};
+
+// A scene that asks for it records the angle of every fiber at every step.
+struct JefferySpec {
+  bool enabled = false;
+  double shearRate = 0.0;  // 1/s, for Eq. 16 beside the measured curve
 };
 
 struct OutputSpec {
@@ -47,6 +80,8 @@ struct Scene {
   double reOverL0 = 2.1;
   SolverSettings solver;
   GeometrySpec geometry;
+  FiberSpec fibers;
+  JefferySpec jeffery;
   OutputSpec output;
   std::vector<LineProbeSpec> probes;
   std::string resolvedJson;  // the scene with every default filled in

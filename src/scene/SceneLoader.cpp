@@ -9,6 +9,7 @@
 
 #include "core/Kernel.h"
 #include "mps/LinearSolver.h"
+#include "scene/FiberPlacement.h"
 #include "scene/JsonNode.h"
 
 namespace fibermps {
@@ -98,6 +99,10 @@ void readFluidBlocks(JsonNode& geometry, GeometrySpec& spec) {
     block.path = b.path();
     b.box("box", block.lo, block.hi);
     block.velocity = b.vector2("velocity", Vec2::Zero());
+    std::vector<Vec2> rows;
+    if (b.has("velocity_gradient")) rows = b.points("velocity_gradient", 2);
+    if (rows.size() == 2) block.velocityGradient << rows[0].x(), rows[0].y(), rows[1].x(), rows[1].y();
+    else if (!rows.empty()) b.error("velocity_gradient", "expected [[dux/dx, dux/dy], [duy/dx, duy/dy]]");
     b.rejectUnknownKeys();
     spec.fluidBlocks.push_back(block);
   }
@@ -121,6 +126,38 @@ void readPeriodic(JsonNode& geometry, double l0, GeometrySpec& spec) {
       periodic.error(axes[a], "period must span at least 4 particle spacings");
   }
   periodic.rejectUnknownKeys();
+}
+
+void readFibers(JsonNode& top, FiberSpec& spec) {
+  std::optional<JsonNode> section = top.optionalObject("fibers");
+  if (!section) return;
+  JsonNode& fibers = *section;
+  spec.present = true;
+  spec.density = fibers.number("density", 2540.0, Range::positive());
+  spec.particlesPerFiber = static_cast<int>(fibers.integer("particles_per_fiber", 4, 2, 400));
+  spec.friction = fibers.number("friction", 0.0, Range::nonNegative());
+  spec.lever = fibers.number("hydrodynamic_lever", 0.15, Range::closed(0.0, 1.0));
+  for (JsonNode& f : fibers.objects("explicit", false)) {
+    ExplicitFiberSpec fiber;
+    fiber.path = f.path();
+    fiber.centre = f.vector2("center", std::nullopt);
+    fiber.angleDeg = f.number("angle_deg", 0.0, Range::closed(-360.0, 360.0));
+    f.rejectUnknownKeys();
+    spec.explicitFibers.push_back(fiber);
+  }
+  for (JsonNode& g : fibers.objects("generate", false)) {
+    FiberGenerateSpec gen;
+    gen.path = g.path();
+    g.box("region", gen.lo, gen.hi);
+    gen.volumeFraction = g.number("volume_fraction", std::nullopt, Range::leftOpen(0.0, 0.6));
+    gen.orientation = g.choice("orientation", "random", {"random", "fixed", "flow"});
+    gen.angleDeg = g.number("angle_deg", 0.0, Range::closed(-360.0, 360.0));
+    g.rejectUnknownKeys();
+    spec.generate.push_back(gen);
+  }
+  if (spec.explicitFibers.empty() && spec.generate.empty())
+    fibers.error("", "expected \"explicit\" or \"generate\" fibers (or leave the section out)");
+  fibers.rejectUnknownKeys();
 }
 
 Scene readScene(const json& root, SceneErrors& errors) {
@@ -157,6 +194,8 @@ Scene readScene(const json& root, SceneErrors& errors) {
   geometry.rejectUnknownKeys();
 
   s.gravity = top.vector2("gravity", Vec2::Zero());
+  readFibers(top, scene.fibers);
+  s.fiberDensity = scene.fibers.density;
 
   if (std::optional<JsonNode> section = top.optionalObject("inflow")) {
     JsonNode& inflow = *section;
@@ -242,6 +281,12 @@ Scene readScene(const json& root, SceneErrors& errors) {
     probe.rejectUnknownKeys();
     scene.probes.push_back(spec);
   }
+  if (std::optional<JsonNode> jeffery = analysis.optionalObject("jeffery")) {
+    scene.jeffery.enabled = true;
+    scene.jeffery.shearRate = jeffery->number("shear_rate", std::nullopt, Range::positive());
+    jeffery->rejectUnknownKeys();
+    if (!scene.fibers.present) analysis.error("jeffery", "needs fibers (the scene has no \"fibers\" section)");
+  }
   analysis.rejectUnknownKeys();
 
   top.rejectUnknownKeys();
@@ -277,6 +322,10 @@ LoadedScene loadSceneText(const std::string& text, const std::vector<std::string
   if (!loaded.errors.empty()) return loaded;
   loaded.geometry = buildGeometry(loaded.scene.geometry, loaded.scene.spacing, loaded.errors);
   loaded.scene.solver.inflow.pistonIds = loaded.geometry.pistonIds;
+  if (loaded.scene.fibers.present) {
+    loaded.geometry.fibers = placeFibers(loaded.scene, loaded.geometry, loaded.errors);
+    loaded.geometry.wallSlabs = wallSlabs(loaded.scene.geometry, loaded.scene.spacing);
+  }
   return loaded;
 }
 

@@ -31,6 +31,17 @@ std::string summaryToJson(const RunSummary& s) {
   j["pressure_iterations"] = {{"mean", s.solverIterationsMean}, {"max", s.solverIterationsMax}};
   j["max_pnd_deviation"] = s.maxPndDeviation;
   j["frames_written"] = s.framesWritten;
+  if (s.fibers > 0) {
+    nlohmann::ordered_json fibers;
+    fibers["count"] = s.fibers;
+    fibers["max_contacts"] = s.maxFiberContacts;
+    fibers["max_out_of_plane"] = s.maxOutOfPlane;
+    if (!s.jefferyPeriods.empty()) {
+      fibers["jeffery_period"] = s.jefferyPeriods;
+      fibers["jeffery_effective_aspect_ratio"] = s.jefferyAspectRatios;
+    }
+    j["fibers"] = fibers;
+  }
   j["peak_memory_mib"] = s.peakMemoryMiB;
   return j.dump(2) + "\n";
 }

@@ -1,0 +1,35 @@
+#include "app/Simulation.h"
+
+#include <cmath>
+
+namespace fibermps {
+
+Simulation::Simulation(LoadedScene& loaded)
+    : particles_(loaded.geometry.particles), fibers_(loaded.geometry.fibers),
+      fluid_(makeFluidSolver(loaded)) {
+  if (fibers_.empty()) return;
+  fluid_->setFibers(&fibers_);
+  rigid_ = std::make_unique<FiberCoupler>(fibers_, loaded.geometry.wallSlabs, loaded.geometry.domain);
+}
+
+std::vector<std::string> Simulation::stages() const {
+  std::vector<std::string> names = fluid_->stages();
+  if (rigid_) names.push_back("rigid");
+  return names;
+}
+
+StepOutcome Simulation::step(double dt) {
+  StepOutcome outcome = fluid_->step(dt);
+  if (!outcome.ok || !rigid_) return outcome;
+  ScopedStageTimer t(fluid_->timers(), "rigid");
+  rigid_->apply(particles_, dt);
+  for (std::size_t f = 0; f < fibers_.size(); ++f) {
+    const Fiber& fiber = fibers_.fibers[f];
+    if (!std::isfinite(fiber.centre.x()) || !std::isfinite(fiber.centre.y()) || !std::isfinite(fiber.angle))
+      return {false, "step " + std::to_string(fluid_->stepCount()) + ": fiber " + std::to_string(f) +
+                         " has a non-finite pose after the rigid stage"};
+  }
+  return outcome;
+}
+
+}  // namespace fibermps

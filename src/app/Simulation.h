@@ -1,0 +1,34 @@
+#pragma once
+// One scene's solvers, stepped together: the MPS fluid step and, only when the scene has
+// fibers, the rigid stage (Bullet). A scene without fibers never builds a Bullet world.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mps/FluidSolver.h"
+#include "rigid/FiberCoupler.h"
+#include "scene/SceneLoader.h"
+
+namespace fibermps {
+
+class Simulation {
+ public:
+  explicit Simulation(LoadedScene& loaded);
+
+  StepOutcome step(double dt);
+  // Stage names in step order (the summary lists them).
+  std::vector<std::string> stages() const;
+
+  FluidSolver& fluid() { return *fluid_; }
+  const FluidSolver& fluid() const { return *fluid_; }
+  const FiberSet& fibers() const { return fibers_; }
+  const FiberCoupler* rigid() const { return rigid_.get(); }
+
+ private:
+  ParticleSet& particles_;
+  FiberSet& fibers_;
+  std::unique_ptr<FluidSolver> fluid_;
+  std::unique_ptr<FiberCoupler> rigid_;  // only with fibers
+};
+
+}  // namespace fibermps

@@ -1,0 +1,102 @@
+// Fibers in scenes: explicit ones replace the fluid under them, generated ones reach their
+// target fraction without overlap and repeat with the seed, bad fibers are refused with
+// their JSON path.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "scene/SceneLoader.h"
+
+namespace fibermps {
+namespace {
+
+// A 5 mm x 3 mm box of resin at rest between two plates, l0 = 0.25 mm.
+nlohmann::json box() {
+  return nlohmann::json::parse(R"({
+    "name": "box",
+    "particles": { "spacing": 0.25e-3 },
+    "fluid": { "density": 900, "viscosity": 200 },
+    "geometry": {
+      "walls": [
+        { "polyline": [[0, 0], [5e-3, 0]], "layers": 3, "side": "right" },
+        { "polyline": [[0, 3e-3], [5e-3, 3e-3]], "layers": 3, "side": "left" }
+      ],
+      "fluid_blocks": [ { "box": [[0, 0], [5e-3, 3e-3]], "velocity_gradient": [[0, 100], [0, 0]] } ],
+      "periodic": { "x": [0, 5e-3] }
+    },
+    "time": { "end": 0.01 }
+  })");
+}
+
+std::string errors(const LoadedScene& s) {
+  std::string all;
+  for (const auto& e : s.errors) all += e.line() + "\n";
+  return all;
+}
+
+}  // namespace
+
+TEST(FiberPlacement, ExplicitFiberReplacesTheFluidUnderIt) {
+  nlohmann::json j = box();
+  const LoadedScene plain = loadSceneText(j.dump());
+  j["fibers"] = {{"particles_per_fiber", 4}, {"explicit", {{{"center", {2.625e-3, 1.5e-3}}, {"angle_deg", 90}}}}};
+  const LoadedScene s = loadSceneText(j.dump());
+  ASSERT_TRUE(s.ok()) << errors(s);
+  const ParticleSet& p = s.geometry.particles;
+  EXPECT_EQ(p.count(ParticleKind::Fiber), 4u);
+  EXPECT_EQ(p.count(ParticleKind::Fluid), plain.geometry.particles.count(ParticleKind::Fluid) - 4);
+  ASSERT_EQ(s.geometry.fibers.size(), 1u);
+  const Fiber& f = s.geometry.fibers.fibers[0];
+  EXPECT_NEAR(f.angle, M_PI / 2, 1e-12);
+  // The rigid fit of u = (100 y, 0) on a vertical fiber: v = 100 y_c, omega = -100.
+  EXPECT_NEAR(f.velocity.x(), 100 * 1.5e-3, 1e-12);
+  EXPECT_NEAR(f.angularVelocity, -100.0, 1e-9);
+  // Nothing is left within half a spacing of a fiber particle.
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != ParticleKind::Fiber) continue;
+    for (std::size_t k = 0; k < p.size(); ++k)
+      if (k != i) {
+        EXPECT_GT((p.position[k] - p.position[i]).norm(), 0.5 * 0.25e-3);
+      }
+  }
+  EXPECT_EQ(s.geometry.wallSlabs.size(), 2u);
+}
+
+TEST(FiberPlacement, OverlappingOrMisplacedFibersAreRefusedWithTheirPath) {
+  nlohmann::json j = box();
+  j["fibers"] = {{"explicit", {{{"center", {2.5e-3, 1.5e-3}}, {"angle_deg", 0}},
+                               {{"center", {2.6e-3, 1.5e-3}}, {"angle_deg", 90}},
+                               {{"center", {2.5e-3, 0.2e-3}}, {"angle_deg", 90}}}}};
+  const LoadedScene s = loadSceneText(j.dump());
+  const std::string e = errors(s);
+  EXPECT_NE(e.find("fibers.explicit[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("overlaps the fiber"), std::string::npos) << e;
+  EXPECT_NE(e.find("fibers.explicit[2]"), std::string::npos) << e;
+  EXPECT_NE(e.find("inside a wall"), std::string::npos) << e;
+}
+
+TEST(FiberPlacement, GeneratedFibersReachTheirFractionWithoutOverlapAndRepeatWithTheSeed) {
+  nlohmann::json j = box();
+  j["fibers"] = {{"particles_per_fiber", 4},
+                 {"generate", {{{"region", {{0, 0}, {5e-3, 3e-3}}}, {"volume_fraction", 0.2}}}}};
+  const LoadedScene a = loadSceneText(j.dump()), b = loadSceneText(j.dump());
+  ASSERT_TRUE(a.ok()) << errors(a);
+  const std::size_t fluid = 20 * 12;  // particles of the box before fibers
+  EXPECT_EQ(a.geometry.fibers.size(), static_cast<std::size_t>(std::lround(0.2 * fluid / 4)));
+  ASSERT_EQ(a.geometry.particles.position.size(), b.geometry.particles.position.size());
+  for (std::size_t f = 0; f < a.geometry.fibers.size(); ++f)
+    EXPECT_EQ(a.geometry.fibers.fibers[f].centre, b.geometry.fibers.fibers[f].centre);
+  j["seed"] = 2;
+  const LoadedScene c = loadSceneText(j.dump());
+  EXPECT_NE(a.geometry.fibers.fibers[0].centre, c.geometry.fibers.fibers[0].centre);
+}
+
+TEST(FiberPlacement, ImpossibleFractionIsRefused) {
+  nlohmann::json j = box();
+  j["fibers"] = {{"generate", {{{"region", {{0, 0}, {5e-3, 3e-3}}}, {"volume_fraction", 0.59}}}}};
+  const std::string e = errors(loadSceneText(j.dump()));
+  EXPECT_NE(e.find("fibers.generate[0]"), std::string::npos) << e;
+  EXPECT_NE(e.find("placed only"), std::string::npos) << e;
+}
+
+}  // namespace fibermps

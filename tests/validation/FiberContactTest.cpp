@@ -1,0 +1,136 @@
+// Fibers meeting in resin: two fibers on colliding paths in shear, and a dense pack of
+// them in a periodic shear box. Checked at every step: how close two fibers come (segment
+// to segment, in diameters), how close a fiber comes to the plates, nothing non-finite.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+#include "app/Simulation.h"
+#include "mps/TimeStep.h"
+#include "support/RunScene.h"
+
+namespace fibermps {
+namespace {
+
+double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double t = std::clamp(ab.dot(p - a) / ab.squaredNorm(), 0.0, 1.0);
+  return (p - (a + t * ab)).norm();
+}
+
+// Closest distance between two fibers' axes, across a periodic seam too.
+double fiberGap(const FiberSet& s, const Domain& domain, const Fiber& f, const Fiber& g) {
+  const Vec2 shift = domain.minimumImage(g.centre - f.centre) - (g.centre - f.centre);
+  const Vec2 a = f.centre + s.offset(f, 0), b = f.centre + s.offset(f, f.count - 1);
+  const Vec2 c = g.centre + shift + s.offset(g, 0), d = g.centre + shift + s.offset(g, g.count - 1);
+  return std::min({segmentDistance(a, c, d), segmentDistance(b, c, d), segmentDistance(c, a, b),
+                   segmentDistance(d, a, b)});
+}
+
+struct Watch {
+  double closest = 1e300;  // over all pairs and steps, in diameters (l0)
+  double maxAbsY = 0.0;    // fiber centres
+  long steps = 0;
+  bool finite = true;
+  std::string problem;
+};
+
+// Runs a loaded scene step by step for `steps` (or to its end time) and watches the fibers.
+Watch watchFibers(LoadedScene& loaded, long steps, const std::function<void(const Simulation&)>& each = {}) {
+  Simulation sim(loaded);
+  const FiberSet& fibers = sim.fibers();
+  const double l0 = loaded.scene.spacing;
+  Watch w;
+  double time = 0.0;
+  for (long s = 0; s < steps && time < loaded.scene.solver.time.end; ++s) {
+    const double dt = chooseTimeStep(loaded.geometry.particles, sim.fluid().kernel(), loaded.scene.solver).dt;
+    const StepOutcome out = sim.step(dt);
+    if (!out.ok) {
+      w.problem = out.message;
+      break;
+    }
+    time += dt;
+    ++w.steps;
+    for (std::size_t f = 0; f < fibers.size(); ++f) {
+      const Fiber& a = fibers.fibers[f];
+      w.finite = w.finite && std::isfinite(a.centre.x()) && std::isfinite(a.centre.y()) && std::isfinite(a.angle);
+      w.maxAbsY = std::max(w.maxAbsY, std::abs(a.centre.y()));
+      for (std::size_t g = f + 1; g < fibers.size(); ++g)
+        w.closest = std::min(w.closest, fiberGap(fibers, loaded.geometry.domain, a, fibers.fibers[g]) / l0);
+    }
+    if (each) each(sim);
+  }
+  return w;
+}
+
+}  // namespace
+
+TEST(FiberContact, TwoFibersInShearNeverOverlapAndKeepRotating) {
+  LoadedScene loaded = loadSceneFile(testing::sceneFile("two_fibers.json"));
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().line();
+  // Angles when the two are closest, and at the end.
+  double closestNow = 1e300, angleAtEncounter[2] = {0, 0};
+  const Watch w = watchFibers(loaded, 1L << 30, [&](const Simulation& sim) {
+    const FiberSet& s = sim.fibers();
+    const double gap = fiberGap(s, loaded.geometry.domain, s.fibers[0], s.fibers[1]);
+    if (gap < closestNow) {
+      closestNow = gap;
+      angleAtEncounter[0] = s.fibers[0].angle;
+      angleAtEncounter[1] = s.fibers[1].angle;
+    }
+  });
+  ASSERT_TRUE(w.problem.empty()) << w.problem;
+  EXPECT_TRUE(w.finite);
+  std::printf("two fibers: closest %.3f diameters over %ld steps\n", w.closest, w.steps);
+  EXPECT_GE(w.closest, 0.98);
+  const FiberSet& fibers = loaded.geometry.fibers;
+  for (int f = 0; f < 2; ++f) {
+    const double turned = (angleAtEncounter[f] - fibers.fibers[f].angle) * 180 / M_PI;
+    std::printf("fiber %d turned %.1f degrees after the encounter\n", f, turned);
+    EXPECT_GT(turned, 30.0) << "fiber " << f << " stopped rotating after the encounter";
+  }
+}
+
+TEST(FiberContact, DensePackAt40PercentInShearStaysApartAndInside) {
+  // 5 mm x 2.5 mm periodic shear box, 40 % of its area fiber (4-particle fibers).
+  nlohmann::json j = nlohmann::json::parse(R"({
+    "name": "dense_pack",
+    "seed": 7,
+    "particles": { "spacing": 0.25e-3 },
+    "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
+    "fibers": { "density": 2540, "particles_per_fiber": 4,
+                "generate": [ { "region": [[0, -1.25e-3], [5e-3, 1.25e-3]], "volume_fraction": 0.4 } ] },
+    "geometry": {
+      "walls": [
+        { "polyline": [[0, -1.25e-3], [5e-3, -1.25e-3]], "layers": 3, "side": "right", "velocity": [-0.125, 0] },
+        { "polyline": [[0, 1.25e-3], [5e-3, 1.25e-3]], "layers": 3, "side": "left", "velocity": [0.125, 0] }
+      ],
+      "fluid_blocks": [ { "box": [[0, -1.25e-3], [5e-3, 1.25e-3]], "velocity_gradient": [[0, 100], [0, 0]] } ],
+      "periodic": { "x": [0, 5e-3] }
+    },
+    "time": { "end": 1.0 },
+    "pressure": { "pnd_relaxation": 0.01 },
+    "stability": { "max_pnd_ratio": 3 }
+  })");
+  LoadedScene loaded = loadSceneText(j.dump());
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().line();
+  const std::size_t count = loaded.geometry.fibers.size();
+  ASSERT_EQ(count, 20u);  // 200 particles of box, 40 % of them in fibers of 4
+  const Watch w = watchFibers(loaded, 2000);
+  ASSERT_TRUE(w.problem.empty()) << w.problem;
+  std::printf("dense pack: %zu fibers, closest %.3f diameters, max |y| %.3f mm over %ld steps\n", count,
+              w.closest, w.maxAbsY * 1e3, w.steps);
+  EXPECT_EQ(w.steps, 2000);
+  EXPECT_TRUE(w.finite);
+  // Looser than the 2 % of the pair tests: packed fibers are pushed together by the fluid
+  // every step and Bullet makes one contact point per capsule pair and substep, so a
+  // fiber wedged between a wall and another fiber overlaps it by up to ~3 % (measured).
+  EXPECT_GE(w.closest, 0.95);
+  // Centres at least 0.4 l0 from the wall surfaces at |y| = 1.25 mm (overlap < 10 % of l0).
+  EXPECT_LT(w.maxAbsY, 1.25e-3 - 0.4 * 0.25e-3) << "a fiber pressed into a wall";
+}
+
+}  // namespace fibermps
