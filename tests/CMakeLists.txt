@@ -50,6 +50,10 @@ add_executable(bench_straight_path bench/StraightPathBench.cpp)
 target_link_libraries(bench_straight_path PRIVATE fibermps_app_lib)
 target_include_directories(bench_straight_path PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(bench_straight_path PRIVATE ${FIBERMPS_TEST_DEFINITIONS})
+add_executable(bench_fibers bench/FiberBench.cpp)
+target_link_libraries(bench_fibers PRIVATE fibermps_app_lib)
+target_include_directories(bench_fibers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(bench_fibers PRIVATE ${FIBERMPS_TEST_DEFINITIONS})
 fibermps_test(straight_path_test LABEL validation TIMEOUT 600
   SOURCES validation/StraightPathTest.cpp LIBS fibermps_app_lib)
 fibermps_test(jeffery_test LABEL validation TIMEOUT 900

@@ -1,0 +1,95 @@
+// Fibers, not a test: prints figures.
+//  1. Jeffery orbits (paper Fig. 10) for the aspect ratios given (default 4 10; 20 and 40
+//     take ~35 min and ~9 h on 2 cores): wall time, steps, RMS angle error over the first
+//     quarter period against Eq. 16 with r = N, the measured period, r_e from it and the
+//     period's error against the nominal T = 2 pi (N + 1/N) / gamma_dot.
+//  2. Cost of the rigid stage against the fluid stages with 10, 100 and 1000 fibers
+//     (4 particles each, 10 % of a periodic shear box), 20 steps each.
+// Usage: bench_fibers [aspect ratios...]   (e.g. bench_fibers 4 10 20)
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "analysis/JefferyOrbit.h"
+#include "support/RunScene.h"
+
+namespace {
+
+using namespace fibermps;
+constexpr double kShear = 500.0;
+
+void jeffery(int n) {
+  std::filesystem::path dir;
+  const RunSummary s =
+      testing::runSceneFile(testing::sceneFile("jeffery_ar" + std::to_string(n) + ".json"), {}, dir);
+  const testing::Csv csv = testing::readCsv(dir / "jeffery.csv");
+  const auto t = csv.column("time"), phi = csv.column("angle_deg_0");
+  const double quarter = 0.25 * 2 * M_PI * (n + 1.0 / n) / kShear;
+  double sum = 0.0;
+  long count = 0;
+  for (std::size_t k = 0; k < t.size() && phi[k] >= 0 && t[k] <= quarter; ++k, ++count)
+    sum += std::pow(phi[k] - jefferyAngle(n, kShear, M_PI / 2, t[k]) * 180 / M_PI, 2);
+  const double period = s.jefferyPeriods.empty() ? 0.0 : s.jefferyPeriods[0];
+  const double nominal = 2 * M_PI * (n + 1.0 / n) / kShear;
+  std::printf("%6d %8ld %10.1f %10.2f %10.4f %8.2f %12.1f%%  %s\n", n, s.steps, s.wallSeconds,
+              std::sqrt(sum / std::max(count, 1L)), period, effectiveAspectRatio(kShear, period),
+              100 * (period - nominal) / nominal, s.status.c_str());
+  std::filesystem::remove_all(dir);
+}
+
+void rigidCost(int fibers) {
+  // Square-ish box holding fibers x 4 / 0.1 particles.
+  const double l0 = 0.25e-3;
+  const int side = static_cast<int>(std::ceil(std::sqrt(fibers * 4 / 0.1)));
+  const double w = side * l0, h = 0.5 * side * l0;
+  char json[2048];
+  std::snprintf(json, sizeof json, R"({
+    "name": "rigid_cost", "particles": { "spacing": 0.25e-3 },
+    "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
+    "fibers": { "particles_per_fiber": 4,
+                "generate": [ { "region": [[0, %g], [%g, %g]], "volume_fraction": 0.1 } ] },
+    "geometry": {
+      "walls": [ { "polyline": [[0, %g], [%g, %g]], "layers": 3, "side": "right", "velocity": [%g, 0] },
+                 { "polyline": [[0, %g], [%g, %g]], "layers": 3, "side": "left", "velocity": [%g, 0] } ],
+      "fluid_blocks": [ { "box": [[0, %g], [%g, %g]], "velocity_gradient": [[0, 100], [0, 0]] } ],
+      "periodic": { "x": [0, %g] } },
+    "pressure": { "pnd_relaxation": 0.01 },
+    "time": { "end": 1.0 }, "output": { "every": 1.0 } })",
+                -h, w, h, -h, w, -h, -100 * h, h, w, h, 100 * h, -h, w, h, w);
+  const auto path = std::filesystem::temp_directory_path() / "fibermps_rigid_cost.json";
+  std::ofstream(path) << json;
+  std::filesystem::path dir;
+  // 20 steps: the end time that the first steps reach (dt = Courant step at 100 h m/s).
+  const double dt = 0.2 * l0 / (100 * h);
+  const RunSummary s = testing::runSceneFile(path.string(), {"time.end=" + std::to_string(20 * dt),
+                                                             "time.dt_max=" + std::to_string(dt),
+                                                             "output.every=" + std::to_string(20 * dt)}, dir);
+  double fluid = 0.0, rigid = 0.0;
+  for (const auto& [name, seconds] : s.stageSeconds) {
+    if (name == "rigid") rigid += seconds;
+    else if (name != "output") fluid += seconds;
+  }
+  const double perStep = 1e3 / std::max(s.steps, 1L);
+  std::printf("%7zu %10zu %8ld %14.2f %14.3f %9.2f%%  %s %s\n", s.fibers, s.particleCounts[0] + s.particleCounts[3],
+              s.steps, fluid * perStep, rigid * perStep, 100 * rigid / (fluid + rigid), s.status.c_str(), s.message.c_str());
+  std::filesystem::remove_all(dir);
+  std::filesystem::remove(path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<int> ratios;
+  for (int a = 1; a < argc; ++a) ratios.push_back(std::atoi(argv[a]));
+  if (ratios.empty()) ratios = {4, 10};
+  std::printf("Jeffery orbits, shear 500 1/s\n%6s %8s %10s %10s %10s %8s %13s  %s\n", "N", "steps", "wall s",
+              "RMS deg", "period s", "r_e", "period err", "status");
+  for (int n : ratios) jeffery(n);
+  std::printf("\nRigid stage against the fluid stages (per step)\n%7s %10s %8s %14s %14s %10s  %s\n", "fibers",
+              "movable", "steps", "fluid ms", "rigid ms", "rigid", "status");
+  for (int f : {10, 100, 1000}) rigidCost(f);
+  return 0;
+}
