@@ -65,7 +65,9 @@ std::string JefferyTracker::csv() const {
 }
 
 std::string JefferyTracker::svg() const {
-  const double width = 720, height = 420, left = 70, right = 20, top = 40, bottom = 50;
+  const double width = 720, left = 70, right = 20, bottom = 50;
+  const double top = 40 + 16.0 * static_cast<double>(std::min<std::size_t>(counts_.size(), 8));
+  const double height = top + 330 + bottom;
   const double tEnd = std::max(times_.back(), 1e-12);
   double lo = 90.0, hi = 90.0;
   for (const auto& row : angles_)
@@ -116,13 +118,16 @@ std::string JefferyTracker::svg() const {
     const double re = effectiveAspectRatio(shearRate_, period(f));
     if (re > 0)
       curve(" stroke-dasharray=\"2 3\"", [&](std::size_t s) { return jefferyAngle(re, shearRate_, phi0, times_[s]); });
-    legend << "fiber " << f << ": simulated (solid), Eq. 16 r = " << counts_[f] << " (dashed)";
-    if (re > 0) legend << ", Eq. 16 fitted r_e = " << re << " (dotted)";
-    else legend << "; not yet half a turn: no r_e";
-    legend << "   ";
+    if (f >= 8) continue;  // the curves are all drawn; the legend names the first eight
+    legend << "<text x=\"" << left << "\" y=\"" << 40 + 16 * f << "\" fill=\"" << colour << "\">fiber " << f
+           << ": simulated (solid), Eq. 16 with r = " << counts_[f] << " (dashed)";
+    if (re > 0) legend << ", Eq. 16 with the fitted r_e = " << re << " (dotted)";
+    else legend << "; not yet half a turn, no r_e";
+    legend << "</text>\n";
   }
-  out << "<text x=\"" << left << "\" y=\"24\">Jeffery orbit, shear rate " << shearRate_ << " 1/s. "
-      << legend.str() << "</text>\n</svg>\n";
+  out << "<text x=\"" << left << "\" y=\"20\" font-weight=\"bold\">Jeffery orbit in shear at " << shearRate_
+      << " 1/s: angle from x against time</text>\n"
+      << legend.str() << "</svg>\n";
   return out.str();
 }
 
