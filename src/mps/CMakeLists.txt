@@ -13,5 +13,6 @@ add_library(fibermps_mps
   TimeStep.cpp
   ViscosityExplicit.cpp
   ViscosityImplicit.cpp
-  ViscosityImplicitFibers.cpp)
+  ViscosityImplicitFibers.cpp
+  WallMotion.cpp)
 target_link_libraries(fibermps_mps PUBLIC fibermps_core PRIVATE CHOLMOD::CHOLMOD)

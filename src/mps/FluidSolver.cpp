@@ -21,27 +21,21 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
                          const SolverSettings& settings)
     : particles_(particles), domain_(domain), kernel_(kernel), settings_(settings),
       implicitViscosity_(settings.pressure.tolerance, settings.pressure.maxIterations),
-      stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation}) {
+      stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation}),
+      wallMotion_(particles, settings.reciprocatingWalls) {
   pressureSolver_ = makeLinearSolver(settings.pressure.solver, settings.pressure.tolerance,
                                      settings.pressure.maxIterations);
   if (!pressureSolver_) throw std::invalid_argument("unknown pressure solver " + settings.pressure.solver);
   // The list is built at r^k and reused at r*: the skin covers what two particles can
   // close in during the predictor (checked each step, rebuilt when exceeded).
   searchRadius_ = kernel_.re + (2.0 * settings_.time.courant + 0.2) * kernel_.l0;
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (!isMovable(particles_.kind[i]) && particles_.velocity[i].squaredNorm() > 0.0) hasMovingWalls_ = true;
   if (settings_.inflow.enabled) emitter_ = std::make_unique<InflowEmitter>(settings_.inflow, particles_, kernel_.l0);
-}
-
-void FluidSolver::moveWalls(double dt) {
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (!isMovable(particles_.kind[i])) particles_.position[i] += dt * particles_.velocity[i];
 }
 
 std::vector<std::string> FluidSolver::stages() const {
   std::vector<std::string> names = {"neighbour search", "predictor", "free surface",
                                     "pressure assemble", "pressure solve", "correction"};
-  if (hasMovingWalls_) names.push_back("moving walls");
+  if (wallMotion_.any()) names.push_back("moving walls");
   if (emitter_) names.push_back("inflow");
   return names;
 }
@@ -146,9 +140,9 @@ StepOutcome FluidSolver::step(double dt) {
     if (withStokes)  // the pressure of the fluid is P + Q
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);
   }
-  if (hasMovingWalls_) {
+  if (wallMotion_.any()) {
     ScopedStageTimer t(timers_, "moving walls");
-    moveWalls(dt);
+    wallMotion_.apply(particles_, dt);
   }
   if (emitter_) {
     ScopedStageTimer t(timers_, "inflow");

@@ -15,6 +15,7 @@
 #include "mps/Settings.h"
 #include "mps/StokesPressure.h"
 #include "mps/ViscosityImplicit.h"
+#include "mps/WallMotion.h"
 
 namespace fibermps {
 
@@ -60,7 +61,6 @@ class FluidSolver {
   // Number density at r*; false (with the diagnosis in problem) when the predictor has
   // thrown a particle out of the domain or produced non-finite positions.
   bool updateNumberDensity(std::string& problem);
-  void moveWalls(double dt);
 
   ParticleSet& particles_;
   Domain domain_;
@@ -70,7 +70,7 @@ class FluidSolver {
   ImplicitViscosity implicitViscosity_;
   StokesPressure stokesPressure_;
   std::unique_ptr<InflowEmitter> emitter_;  // only when the scene has inflow
-  bool hasMovingWalls_ = false;
+  WallMotion wallMotion_;
   double searchRadius_ = 0.0;
 
   CellGrid grid_;

@@ -6,6 +6,7 @@
 #include "core/ParticleSet.h"
 #include "core/Vec2.h"
 #include "mps/InflowEmitter.h"
+#include "mps/WallMotion.h"
 
 namespace fibermps {
 
@@ -60,6 +61,7 @@ struct SolverSettings {
   TimeSettings time;
   StabilitySettings stability;
   InflowSettings inflow;
+  std::vector<ReciprocatingWall> reciprocatingWalls;  // walls with a stroke
   Vec2 gravity = Vec2::Zero();
   double fiberDensity = 2540.0;  // kg/m^3, of the particles of ParticleKind::Fiber
   // Density of a movable particle of this kind.

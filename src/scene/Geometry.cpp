@@ -193,6 +193,7 @@ BuiltGeometry buildGeometry(const GeometrySpec& spec, double l0, SceneErrors& er
     const long period = r.hi - r.lo + 1;
     return r.lo + ((k - r.lo) % period + period) % period;
   };
+  out.wallIds.resize(spec.walls.size());
   for (const auto& [site, type] : wallSites) {
     const long j = site.first, i = site.second;
     bool facesOpenSite = type == PressureLayer;
@@ -205,6 +206,7 @@ BuiltGeometry buildGeometry(const GeometrySpec& spec, double l0, SceneErrors& er
                       spec.walls[owner].velocity);
     out.particles.wallSlip.back() = spec.walls[owner].slip;
     if (static_cast<int>(owner) == spec.pistonWall) out.pistonIds.push_back(out.particles.id.back());
+    out.wallIds[owner].push_back(out.particles.id.back());
     const auto surface = wallSurface.find(site);
     if (surface != wallSurface.end())
       out.particles.setWallSurface(out.particles.size() - 1, surface->second.normal, surface->second.depth);

@@ -15,6 +15,7 @@ struct BuiltGeometry {
   ParticleSet particles;
   Domain domain;
   std::vector<int> pistonIds;  // particle ids of the inflow piston
+  std::vector<std::vector<int>> wallIds;  // particle ids of each wall, by index in spec.walls
   FiberSet fibers;             // empty unless the scene has fibers
   std::vector<WallSlab> wallSlabs;  // what fibers collide with
 };

@@ -19,6 +19,7 @@ struct WallSpec {
   bool onLeft = true;              // layers stack on the left of the direction of travel
   Vec2 velocity = Vec2::Zero();    // prescribed velocity of the wall (it moves with it)
   bool slip = false;               // free slip: no shear stress from this wall
+  double stroke = 0.0;             // > 0: moves `stroke` along velocity and back, repeatedly
 };
 
 struct FluidBlockSpec {

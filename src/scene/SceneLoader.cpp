@@ -69,6 +69,9 @@ void readWalls(JsonNode& geometry, int defaultLayers, GeometrySpec& spec) {
     wall.path = w.path();
     wall.velocity = w.vector2("velocity", Vec2::Zero());
     wall.slip = w.flag("slip", false);
+    wall.stroke = w.number("stroke", 0.0, Range::nonNegative());
+    if (wall.stroke > 0 && wall.velocity.norm() == 0)
+      w.error("stroke", "needs a non-zero \"velocity\" (the wall's outward motion)");
     const bool hasBox = w.has("box"), hasLine = w.has("polyline");
     if (hasBox == hasLine) {
       w.error("", "expected exactly one of \"box\" or \"polyline\"");
@@ -322,6 +325,11 @@ LoadedScene loadSceneText(const std::string& text, const std::vector<std::string
   if (!loaded.errors.empty()) return loaded;
   loaded.geometry = buildGeometry(loaded.scene.geometry, loaded.scene.spacing, loaded.errors);
   loaded.scene.solver.inflow.pistonIds = loaded.geometry.pistonIds;
+  const std::vector<WallSpec>& walls = loaded.scene.geometry.walls;
+  for (std::size_t w = 0; w < walls.size(); ++w)
+    if (walls[w].stroke > 0)
+      loaded.scene.solver.reciprocatingWalls.push_back(
+          {loaded.geometry.wallIds[w], walls[w].velocity, walls[w].stroke});
   if (loaded.scene.fibers.present) {
     loaded.geometry.fibers = placeFibers(loaded.scene, loaded.geometry, loaded.errors);
     loaded.geometry.wallSlabs = wallSlabs(loaded.scene.geometry, loaded.scene.spacing);

@@ -196,4 +196,19 @@ TEST(SceneLoader, WallVelocityAndViscositySchemes) {
             std::string::npos);
 }
 
+TEST(SceneLoader, WallWithAStrokeBecomesAReciprocatingWall) {
+  nlohmann::json j = nlohmann::json::parse(kValid);
+  j["geometry"]["walls"].push_back({{"box", {{0.05, 0.2}, {0.15, 0.23}}}, {"velocity", {0, -0.1}}, {"stroke", 0.05}});
+  const LoadedScene s = loadSceneText(j.dump());
+  ASSERT_TRUE(s.ok()) << s.errors.front().line();
+  ASSERT_EQ(s.scene.solver.reciprocatingWalls.size(), 1u);
+  const ReciprocatingWall& w = s.scene.solver.reciprocatingWalls[0];
+  EXPECT_EQ(w.ids.size(), 10u * 3u);  // a 0.1 m x 0.03 m box at l0 = 0.01
+  EXPECT_DOUBLE_EQ(w.stroke, 0.05);
+  j["geometry"]["walls"][1].erase("velocity");
+  const std::string e = only(loadSceneText(j.dump()));
+  EXPECT_NE(e.find("geometry.walls[1].stroke"), std::string::npos) << e;
+  EXPECT_NE(e.find("needs a non-zero"), std::string::npos) << e;
+}
+
 }  // namespace fibermps
