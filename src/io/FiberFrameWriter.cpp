@@ -1,5 +1,7 @@
 #include "io/FiberFrameWriter.h"
 
+#include "io/VtkArrays.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -9,19 +11,6 @@
 #include <vtkSmartPointer.h>
 
 namespace fibermps {
-namespace {
-
-template <class Array, class Get>
-void addCellScalar(vtkPolyData* poly, const char* name, std::size_t n, Get get) {
-  auto array = vtkSmartPointer<Array>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  for (std::size_t i = 0; i < n; ++i) array->SetValue(static_cast<vtkIdType>(i), get(i));
-  poly->GetCellData()->AddArray(array);
-}
-
-}  // namespace
-
 void writeFibersVtp(const FiberSet& fibers, const std::string& path) {
   const std::size_t n = fibers.size();
   auto points = vtkSmartPointer<vtkPoints>::New();
@@ -40,12 +29,13 @@ void writeFibersVtp(const FiberSet& fibers, const std::string& path) {
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetLines(lines);
-  addCellScalar<vtkIntArray>(poly, "fiber_id", n, [](std::size_t f) { return static_cast<int>(f); });
-  addCellScalar<vtkDoubleArray>(poly, "angle", n,
+  vtkCellData* cells = poly->GetCellData();
+  addScalarArray<vtkIntArray>(cells, "fiber_id", n, [](std::size_t f) { return static_cast<int>(f); });
+  addScalarArray<vtkDoubleArray>(cells, "angle", n,
                                 [&](std::size_t f) { return foldedAngleDegrees(fibers.fibers[f].angle); });
-  addCellScalar<vtkDoubleArray>(poly, "angular_velocity", n,
+  addScalarArray<vtkDoubleArray>(cells, "angular_velocity", n,
                                 [&](std::size_t f) { return fibers.fibers[f].angularVelocity; });
-  addCellScalar<vtkIntArray>(poly, "contacts", n, [&](std::size_t f) { return fibers.fibers[f].contacts; });
+  addScalarArray<vtkIntArray>(cells, "contacts", n, [&](std::size_t f) { return fibers.fibers[f].contacts; });
   writePolyDataFile(poly, path);
 }
 

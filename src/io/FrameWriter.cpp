@@ -17,6 +17,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include "io/AtomicFile.h"
+#include "io/VtkArrays.h"
 #include "io/VtpSeries.h"
 
 namespace fibermps {
@@ -26,14 +27,6 @@ bool wants(const std::vector<std::string>& fields, const char* name) {
   return std::find(fields.begin(), fields.end(), name) != fields.end();
 }
 
-template <class Array, class Get>
-void addScalar(vtkPolyData* poly, const char* name, std::size_t n, Get get) {
-  auto array = vtkSmartPointer<Array>::New();
-  array->SetName(name);
-  array->SetNumberOfTuples(static_cast<vtkIdType>(n));
-  for (std::size_t i = 0; i < n; ++i) array->SetValue(static_cast<vtkIdType>(i), get(i));
-  poly->GetPointData()->AddArray(array);
-}
 
 }  // namespace
 
@@ -53,7 +46,8 @@ void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fie
   poly->SetPoints(points);
   poly->SetVerts(vertices);
 
-  addScalar<vtkIntArray>(poly, "id", n, [&](std::size_t i) { return p.id[i]; });
+  vtkPointData* data = poly->GetPointData();
+  addScalarArray<vtkIntArray>(data, "id", n, [&](std::size_t i) { return p.id[i]; });
   if (wants(fields, "velocity")) {
     auto v = vtkSmartPointer<vtkDoubleArray>::New();
     v->SetName("velocity");
@@ -64,15 +58,15 @@ void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fie
     poly->GetPointData()->AddArray(v);
   }
   if (wants(fields, "pressure"))
-    addScalar<vtkDoubleArray>(poly, "pressure", n, [&](std::size_t i) { return p.pressure[i]; });
+    addScalarArray<vtkDoubleArray>(data, "pressure", n, [&](std::size_t i) { return p.pressure[i]; });
   if (wants(fields, "pnd"))
-    addScalar<vtkDoubleArray>(poly, "pnd", n, [&](std::size_t i) { return p.pnd[i]; });
+    addScalarArray<vtkDoubleArray>(data, "pnd", n, [&](std::size_t i) { return p.pnd[i]; });
   if (wants(fields, "kind"))
-    addScalar<vtkIntArray>(poly, "kind", n, [&](std::size_t i) { return int(p.kind[i]); });
+    addScalarArray<vtkIntArray>(data, "kind", n, [&](std::size_t i) { return int(p.kind[i]); });
   if (wants(fields, "fiber_id"))
-    addScalar<vtkIntArray>(poly, "fiber_id", n, [&](std::size_t i) { return p.fiberId[i]; });
+    addScalarArray<vtkIntArray>(data, "fiber_id", n, [&](std::size_t i) { return p.fiberId[i]; });
   if (wants(fields, "free_surface"))
-    addScalar<vtkUnsignedCharArray>(poly, "free_surface", n,
+    addScalarArray<vtkUnsignedCharArray>(data, "free_surface", n,
                                     [&](std::size_t i) { return p.freeSurface[i]; });
 
   writePolyDataFile(poly, path);

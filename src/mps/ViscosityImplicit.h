@@ -51,8 +51,6 @@ class ImplicitViscosity {
                                             const std::vector<Vec2>* startVelocity);
   const FiberSet* fibers_ = nullptr;
   double fluidDensity_ = 1.0;
-  std::vector<Vec2> fiberVelocity_;
-  std::vector<double> fiberAngularVelocity_;
 
   std::unique_ptr<LinearSolver> solver_;
   std::vector<int> unknownOf_, particleOf_;

@@ -163,12 +163,6 @@ ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& partic
     report.ok = false;
     report.message = "implicit viscosity with rigid fibers: " + r.message;
   }
-  fiberVelocity_.resize(fiberCount);
-  fiberAngularVelocity_.resize(fiberCount);
-  for (int f = 0; f < fiberCount; ++f) {
-    fiberVelocity_[f] = Vec2(x[fiberBase + 3 * f], x[fiberBase + 3 * f + 1]);
-    fiberAngularVelocity_[f] = x[fiberBase + 3 * f + 2];
-  }
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     if (particles.kind[i] == ParticleKind::Fluid) {
@@ -177,7 +171,8 @@ ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& partic
       const int f = particles.fiberId[i];
       const Fiber& fiber = fibers.fibers[f];
       const Vec2 d = fibers.offset(fiber, particles.id[i] - fiber.firstId);
-      particles.velocity[i] = fiberVelocity_[f] + fiberAngularVelocity_[f] * Vec2(-d.y(), d.x());
+      const int base = fiberBase + 3 * f;  // the fiber's (v_x, v_y, omega)
+      particles.velocity[i] = Vec2(x[base], x[base + 1]) + x[base + 2] * Vec2(-d.y(), d.x());
     }
     if (!start) particles.position[i] += dt * particles.velocity[i];
   }

@@ -162,13 +162,6 @@ void BulletWorld2D::contactCounts(std::vector<int>& counts) const {
   }
 }
 
-void BulletWorld2D::applyForce(int body, const Vec2& force, double torque) {
-  const double u = impl_->unit;
-  btRigidBody& b = *impl_->bodies[body];
-  b.applyCentralForce(btVector3(force.x() / u, force.y() / u, 0));  // N -> kg unit/s^2
-  b.applyTorque(btVector3(0, 0, torque / (u * u)));
-}
-
 void BulletWorld2D::step(double dt) {
   // Fresh fiber-fiber contact points every step: a kept point keeps the normal it was made
   // with while the bodies turn, and an impulse along a stale normal at points that no

@@ -40,7 +40,7 @@ class BulletWorld2D {
   void enableSweptCollision(int body, double radius);
   // Moves a body without changing its velocity (wrapping across a periodic seam).
   void teleport(int body, const Vec2& position);
-  void applyForce(int body, const Vec2& force, double torque);
+  // An impulse (N s per metre of depth) and an angular impulse (N m s per metre).
   void applyImpulse(int body, const Vec2& impulse, double angularImpulse);
   // One Bullet step of exactly dt (no fixed-step interpolation), made of `substeps` equal
   // internal steps (contacts are found again in each).

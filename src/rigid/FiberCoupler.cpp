@@ -90,7 +90,6 @@ void FiberCoupler::apply(ParticleSet& particles, double dt) {
   }
   if (ghostsPerFiber_ > 0) placeGhosts();
   world_->step(dt);
-  ++stats_.steps;
   stats_.maxOutOfPlane = std::max(stats_.maxOutOfPlane, world_->outOfPlaneDrift());
   world_->contactCounts(contacts_);
 

@@ -18,7 +18,6 @@ namespace fibermps {
 class BulletWorld2D;
 
 struct RigidStats {
-  long steps = 0;
   int maxContacts = 0;         // most touching contact points at one step, all fibers
   double maxOutOfPlane = 0.0;  // largest |z|, |v_z|, |omega_x|, |omega_y| seen (should be 0)
 };

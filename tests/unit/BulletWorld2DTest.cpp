@@ -7,7 +7,7 @@
 
 namespace fibermps {
 
-TEST(BulletWorld2D, ForceAndTorqueGiveSIAccelerations) {
+TEST(BulletWorld2D, ImpulsesGiveSIVelocities) {
   const double l0 = 0.25e-3;
   BulletWorld2D world(l0);
   RigidPose start;
@@ -16,10 +16,10 @@ TEST(BulletWorld2D, ForceAndTorqueGiveSIAccelerations) {
   const double mass = 1e-6, inertia = 2e-13;
   const int rod = world.addRod(start, 3 * l0, 0.5 * l0, mass, inertia);
   const double dt = 1e-4, force = 1e-6, torque = 1e-12;
-  world.applyForce(rod, Vec2(force, -2 * force), torque);
+  // The impulse of a force over dt: then v = F/m dt, x = x0 + v dt (semi-implicit Euler).
+  world.applyImpulse(rod, dt * Vec2(force, -2 * force), dt * torque);
   world.step(dt);
   const RigidPose p = world.pose(rod);
-  // Semi-implicit Euler: v = F/m dt, x = x0 + v dt.
   EXPECT_NEAR(p.velocity.x(), force / mass * dt, 1e-9 * force / mass * dt);
   EXPECT_NEAR(p.velocity.y(), -2 * force / mass * dt, 1e-9 * force / mass * dt);
   EXPECT_NEAR(p.position.x(), 1e-3 + force / mass * dt * dt, 1e-12);

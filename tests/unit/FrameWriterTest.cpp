@@ -12,6 +12,9 @@
 #include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <vtkCellData.h>
+
+#include "io/FiberFrameWriter.h"
 #include "io/FrameWriter.h"
 
 namespace fibermps {
@@ -59,6 +62,47 @@ TEST(FrameWriter, FramesReadBackWithVtkAndSeriesListsThem) {
             std::string::npos);
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
     EXPECT_EQ(entry.path().string().find(".tmp"), std::string::npos) << "leftover " << entry.path();
+  std::filesystem::remove_all(dir);
+}
+
+TEST(FiberFrameWriter, OneLinePerFiberWithItsAngleAndContacts) {
+  const auto dir = std::filesystem::temp_directory_path() / "fibermps_fiber_frame_test";
+  std::filesystem::remove_all(dir);
+  FiberSet fibers;
+  fibers.spacing = 0.25e-3;
+  Fiber a;
+  a.count = 4;
+  a.centre = Vec2(1e-3, 2e-3);
+  a.angle = -M_PI / 4;  // folds to 135 degrees
+  a.angularVelocity = -12.5;
+  a.contacts = 2;
+  Fiber b = a;
+  b.count = 10;
+  b.angle = 2 * M_PI + M_PI / 6;  // 30 degrees
+  b.contacts = 0;
+  fibers.fibers = {a, b};
+  FiberFrameWriter writer(dir.string());
+  writer.write(fibers, 0.5);
+  ASSERT_TRUE(std::filesystem::exists(dir / "fibers.pvd"));
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName((dir / "fibers" / "fibers_000000.vtp").string().c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  ASSERT_EQ(poly->GetNumberOfLines(), 2);
+  ASSERT_EQ(poly->GetNumberOfPoints(), 4);
+  // Fiber b spans its full length N l0 = 2.5 mm, end to end.
+  double p0[3], p1[3];
+  poly->GetPoint(2, p0);
+  poly->GetPoint(3, p1);
+  EXPECT_NEAR(std::hypot(p1[0] - p0[0], p1[1] - p0[1]), 2.5e-3, 1e-15);
+  auto* angle = vtkDoubleArray::SafeDownCast(poly->GetCellData()->GetArray("angle"));
+  auto* contacts = vtkIntArray::SafeDownCast(poly->GetCellData()->GetArray("contacts"));
+  auto* omega = vtkDoubleArray::SafeDownCast(poly->GetCellData()->GetArray("angular_velocity"));
+  ASSERT_TRUE(angle && contacts && omega && poly->GetCellData()->GetArray("fiber_id"));
+  EXPECT_NEAR(angle->GetValue(0), 135.0, 1e-9);
+  EXPECT_NEAR(angle->GetValue(1), 30.0, 1e-9);
+  EXPECT_EQ(contacts->GetValue(0), 2);
+  EXPECT_DOUBLE_EQ(omega->GetValue(0), -12.5);
   std::filesystem::remove_all(dir);
 }
 

@@ -68,21 +68,19 @@ TEST(Jeffery, EquationSixteenHelperMatchesTheTracker) {
   EXPECT_NEAR(effectiveAspectRatio(kShear, 2 * M_PI * (10 + 0.1) / kShear), 10.0, 1e-9);
 }
 
-TEST(Jeffery, AspectRatio4FollowsEquation16AndTumbles) {
-  const Orbit o = runOrbit("jeffery_ar4.json", 4);
+// Aspect ratios 4 and 10 (20 and 40 are in the benchmark: 35 min and 9 h).
+class JefferyOrbit : public ::testing::TestWithParam<int> {};
+
+TEST_P(JefferyOrbit, FollowsEquation16AndTumbles) {
+  const int n = GetParam();
+  const Orbit o = runOrbit("jeffery_ar" + std::to_string(n) + ".json", n);
   EXPECT_LT(o.rmsFirstQuarter, 5.0);
   EXPECT_LE(o.lowest, -45.0) << "the fiber must flip through 0 and go on to 135 degrees";
-  EXPECT_GE(o.effectiveRatio, 0.5 * 4);
-  EXPECT_LE(o.effectiveRatio, 2.0 * 4);
+  EXPECT_GE(o.effectiveRatio, 0.5 * n);
+  EXPECT_LE(o.effectiveRatio, 2.0 * n);
 }
 
-TEST(Jeffery, AspectRatio10FollowsEquation16AndTumbles) {
-  const Orbit o = runOrbit("jeffery_ar10.json", 10);
-  EXPECT_LT(o.rmsFirstQuarter, 5.0);
-  EXPECT_LE(o.lowest, -45.0) << "the fiber must flip through 0 and go on to 135 degrees";
-  EXPECT_GE(o.effectiveRatio, 0.5 * 10);
-  EXPECT_LE(o.effectiveRatio, 2.0 * 10);
-}
+INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit, ::testing::Values(4, 10));
 
 // A scene without fibers never builds the rigid stage; one with fibers lists it.
 TEST(Jeffery, OnlyScenesWithFibersHaveTheRigidStage) {
