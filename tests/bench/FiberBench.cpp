@@ -1,6 +1,6 @@
 // Fibers, not a test: prints figures.
 //  1. Jeffery orbits (paper Fig. 10) for the aspect ratios given (default 4 10; 20 and 40
-//     take ~35 min and ~9 h on 2 cores): wall time, steps, RMS angle error over the first
+//     take ~1 h and ~9 h on 2 cores): wall time, steps, RMS angle error over the first
 //     quarter period against Eq. 16 with r = N, the measured period, r_e from it and the
 //     period's error against the nominal T = 2 pi (N + 1/N) / gamma_dot.
 //  2. Cost of the rigid stage against the fluid stages with 10, 100 and 1000 fibers

@@ -68,7 +68,7 @@ TEST(Jeffery, EquationSixteenHelperMatchesTheTracker) {
   EXPECT_NEAR(effectiveAspectRatio(kShear, 2 * M_PI * (10 + 0.1) / kShear), 10.0, 1e-9);
 }
 
-// Aspect ratios 4 and 10 (20 and 40 are in the benchmark: 35 min and 9 h).
+// Aspect ratios 4 and 10 (20 and 40 are in the benchmark: 1 h and 9 h).
 class JefferyOrbit : public ::testing::TestWithParam<int> {};
 
 TEST_P(JefferyOrbit, FollowsEquation16AndTumbles) {
