@@ -3,8 +3,9 @@
 namespace fibermps {
 
 int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
-                        const CollisionSettings& settings, double dt,
+                        const SolverSettings& solver, double dt,
                         std::vector<Vec2>& velocityChange) {
+  const CollisionSettings& settings = solver.collision;
   const int n = static_cast<int>(particles.size());
   const double limit = settings.distanceRatio * nb.kernel.l0;
   const double limit2 = limit * limit;
@@ -18,7 +19,9 @@ int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
       const Vec2 normal = r / std::sqrt(r2);
       const double approach = (particles.velocity[i] - particles.velocity[j]).dot(normal);
       if (approach <= 0.0) return;
-      const double share = isMovable(particles.kind[j]) ? 0.5 : 1.0;  // equal masses
+      // i takes the share m_j / (m_i + m_j) of the exchange (all of it against a wall).
+      const double mi = solver.densityOf(particles.kind[i]), mj = solver.densityOf(particles.kind[j]);
+      const double share = isMovable(particles.kind[j]) ? mj / (mi + mj) : 1.0;
       velocityChange[i] -= (share * (1.0 + settings.restitution) * approach) * normal;
       ++collisions;
     });

@@ -97,7 +97,7 @@ TEST(FiberContact, TwoFibersInShearNeverOverlapAndKeepRotating) {
 TEST(FiberContact, DensePackAt40PercentInShearStaysApartAndInside) {
   // 5 mm x 2.5 mm periodic shear box, 40 % of its area fiber (4-particle fibers).
   // A regression guard on one packing (seed 7), not proof of robustness: over seeds 1-12
-  // five runs went unstable before 2000 steps (n/n0 > 3 where resin is squeezed between
+  // four runs went unstable before 2000 steps (n/n0 > 3 where resin is squeezed between
   // fibers) and the closest approach ranged from 0.83 to 0.97 diameters (issue 4 note).
   nlohmann::json j = nlohmann::json::parse(R"({
     "name": "dense_pack",
