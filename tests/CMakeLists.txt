@@ -46,14 +46,14 @@ fibermps_test(inflow_test LABEL validation TIMEOUT 300
   SOURCES validation/InflowTest.cpp LIBS fibermps_scene)
 
 # Benchmarks: built with the tests, run by hand (not part of ctest).
-add_executable(bench_straight_path bench/StraightPathBench.cpp)
-target_link_libraries(bench_straight_path PRIVATE fibermps_app_lib)
-target_include_directories(bench_straight_path PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(bench_straight_path PRIVATE ${FIBERMPS_TEST_DEFINITIONS})
-add_executable(bench_fibers bench/FiberBench.cpp)
-target_link_libraries(bench_fibers PRIVATE fibermps_app_lib)
-target_include_directories(bench_fibers PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(bench_fibers PRIVATE ${FIBERMPS_TEST_DEFINITIONS})
+function(fibermps_bench name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE fibermps_app_lib)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE ${FIBERMPS_TEST_DEFINITIONS})
+endfunction()
+fibermps_bench(bench_straight_path bench/StraightPathBench.cpp)
+fibermps_bench(bench_fibers bench/FiberBench.cpp)
 fibermps_test(straight_path_test LABEL validation TIMEOUT 600
   SOURCES validation/StraightPathTest.cpp LIBS fibermps_app_lib)
 fibermps_test(jeffery_test LABEL validation TIMEOUT 900
