@@ -5,25 +5,18 @@
 #include <random>
 #include <sstream>
 
+#include "core/Segment.h"
+
 namespace fibermps {
 namespace {
 
 constexpr double kBand = 0.55;  // fluid within this x l0 of a fiber's axis gives way
 
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double t = std::clamp(ab.dot(p - a) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
-
-// Closest distance between segments [a, b] and [c, d] (they do not cross when this is > 0).
-double segmentSegmentDistance(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const auto cross = [](const Vec2& u, const Vec2& v) { return u.x() * v.y() - u.y() * v.x(); };
-  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a);
-  const double d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
-  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0.0;
-  return std::min({segmentDistance(a, c, d), segmentDistance(b, c, d), segmentDistance(c, a, b),
-                   segmentDistance(d, a, b)});
+// The fluid block that holds q (the first one), or nullptr.
+const FluidBlockSpec* blockAt(const Scene& scene, const Vec2& q) {
+  for (const FluidBlockSpec& b : scene.geometry.fluidBlocks)
+    if ((q.array() >= b.lo.array()).all() && (q.array() <= b.hi.array()).all()) return &b;
+  return nullptr;
 }
 
 struct Candidate {
@@ -120,9 +113,8 @@ class Placer {
     return near + geometry_.domain.minimumImage(p - near);
   }
   Vec2 initialVelocity(const Vec2& q) const {
-    for (const FluidBlockSpec& b : scene_.geometry.fluidBlocks)
-      if ((q.array() >= b.lo.array()).all() && (q.array() <= b.hi.array()).all()) return b.velocityAt(q);
-    return Vec2::Zero();
+    const FluidBlockSpec* block = blockAt(scene_, q);
+    return block ? block->velocityAt(q) : Vec2::Zero();
   }
   static std::string point(const Vec2& p) {
     std::ostringstream out;
@@ -138,11 +130,10 @@ class Placer {
 };
 
 double flowAngle(const Scene& scene, const Vec2& q) {
-  for (const FluidBlockSpec& b : scene.geometry.fluidBlocks)
-    if ((q.array() >= b.lo.array()).all() && (q.array() <= b.hi.array()).all()) {
-      const Vec2 u = b.velocityAt(q);
-      if (u.norm() > 0) return std::atan2(u.y(), u.x());
-    }
+  if (const FluidBlockSpec* block = blockAt(scene, q)) {
+    const Vec2 u = block->velocityAt(q);
+    if (u.norm() > 0) return std::atan2(u.y(), u.x());
+  }
   return scene.solver.inflow.enabled ? std::atan2(scene.solver.inflow.direction.y(), scene.solver.inflow.direction.x())
                                      : 0.0;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iostream>
 
+#include "core/Segment.h"
 #include "rigid/FiberCoupler.h"
 
 namespace fibermps {
@@ -47,15 +48,9 @@ struct Rig {
   Vec2 end(const Fiber& f, int k) const { return f.centre + fibers.offset(f, k); }
 };
 
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double t = std::clamp(ab.dot(p - a) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
 double fiberDistance(const Rig& rig, const Fiber& f, const Fiber& g) {
   const Vec2 a = rig.end(f, 0), b = rig.end(f, f.count - 1), c = rig.end(g, 0), d = rig.end(g, g.count - 1);
-  return std::min({segmentDistance(a, c, d), segmentDistance(b, c, d), segmentDistance(c, a, b),
-                   segmentDistance(d, a, b)});
+  return segmentSegmentDistance(a, b, c, d);
 }
 
 Vec2 momentum(const FiberSet& s) {

@@ -9,25 +9,19 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Simulation.h"
+#include "core/Segment.h"
 #include "mps/TimeStep.h"
 #include "support/RunScene.h"
 
 namespace fibermps {
 namespace {
 
-double segmentDistance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double t = std::clamp(ab.dot(p - a) / ab.squaredNorm(), 0.0, 1.0);
-  return (p - (a + t * ab)).norm();
-}
-
 // Closest distance between two fibers' axes, across a periodic seam too.
 double fiberGap(const FiberSet& s, const Domain& domain, const Fiber& f, const Fiber& g) {
   const Vec2 shift = domain.minimumImage(g.centre - f.centre) - (g.centre - f.centre);
   const Vec2 a = f.centre + s.offset(f, 0), b = f.centre + s.offset(f, f.count - 1);
   const Vec2 c = g.centre + shift + s.offset(g, 0), d = g.centre + shift + s.offset(g, g.count - 1);
-  return std::min({segmentDistance(a, c, d), segmentDistance(b, c, d), segmentDistance(c, a, b),
-                   segmentDistance(d, a, b)});
+  return segmentSegmentDistance(a, b, c, d);
 }
 
 struct Watch {
