@@ -7,6 +7,27 @@ double StokesPressure::at(const ParticleSet& p, std::size_t i) const {
   return id < static_cast<int>(byId_.size()) ? byId_[id] : 0.0;
 }
 
+void StokesPressure::carryOver(const ParticleSet& p) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const int id = p.id[i];
+    if (id >= static_cast<int>(byId_.size())) byId_.resize(id + 1, 0.0);
+    byId_[id] = isMovable(p.kind[i]) && !p.freeSurface[i] ? p.pressure[i] : 0.0;
+  }
+}
+
+void StokesPressure::extendToWalls(const ParticleSet& p, const Neighbourhood& nb) {
+  const auto movable = [&](int j) { return isMovable(p.kind[j]); };
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (isMovable(p.kind[i])) continue;
+    double sum = 0.0, weight = 0.0;
+    forEachNeighbour(nb, static_cast<int>(i), movable, [&](int j, const Vec2&, double, double w) {
+      sum += w * q_[j];
+      weight += w;
+    });
+    q_[i] = weight > 0.0 ? sum / weight : 0.0;
+  }
+}
+
 ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourhood& nb,
                                                 ImplicitViscosity& viscosity, double nu, double mu,
                                                 double density, const Vec2& gravity, double dt) {
@@ -16,17 +37,18 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   start_ = p.velocity;
   startPosition_ = p.position;
   force_.assign(n, Vec2::Zero());
-  // Q lives on the movable particles (walls are a zero-gradient boundary for it); its
+  // Q is solved on the movable particles and extended to the walls beside them; its
   // divergence sees every neighbour, so walls still hold the fluid.
-  const auto carries = [&](int j) { return isMovable(p.kind[j]); };
+  const auto movable = [&](int j) { return isMovable(p.kind[j]); };
   const auto solving = [&](std::size_t i) { return isMovable(p.kind[i]) && !p.freeSurface[i]; };
 
   ImplicitViscosityReport report;
   long iterations = 0;
   for (int m = 0;; ++m) {
+    extendToWalls(p, nb);
     for (std::size_t i = 0; i < n; ++i)
       force_[i] = isMovable(p.kind[i])
-                      ? Vec2((-1.0 / density) * gradientAt(nb, static_cast<int>(i), q_, q_[i], carries))
+                      ? Vec2((-1.0 / density) * gradientAt(nb, static_cast<int>(i), q_, q_[i]))
                       : Vec2::Zero();
     report = viscosity.predict(p, nb, nu, gravity, dt, &force_, &start_);
     iterations += report.iterations;
@@ -38,7 +60,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
     for (std::size_t i = 0; i < n; ++i) {
       if (!solving(i)) continue;
       double sum = q_[i], weight = 1.0;
-      forEachNeighbour(nb, static_cast<int>(i), carries, [&](int j, const Vec2&, double, double w) {
+      forEachNeighbour(nb, static_cast<int>(i), movable, [&](int j, const Vec2&, double, double w) {
         sum += w * q_[j];
         weight += w;
       });

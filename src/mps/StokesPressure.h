@@ -5,16 +5,22 @@
 // 28 % low in the straight path). Here a "Stokes pressure" Q is found by Uzawa iterations
 // inside the step,
 //   u = (I - dt nu L)^-1 (u^k + dt g - dt/rho <grad Q>),   Q <- Q - omega mu <div u>,
-// on the particles that carry pressure, Q = 0 on the free surface. Q is kept from step to
-// step (by particle id), so the iterations continue across steps, and it is smoothed once
-// per iteration (a weighted neighbour average, exact for linear fields) because the
-// particle-scale modes do not converge under Uzawa and would otherwise accumulate. The
-// usual pressure Poisson step then only corrects what remains; the pressure written out
-// is P + Q.
+// on the movable particles, Q = 0 on the free surface. Q is smoothed once per iteration
+// (a weighted neighbour average, exact for linear fields) because the particle-scale
+// modes do not converge under Uzawa and would otherwise accumulate. The usual pressure
+// Poisson step then corrects what remains; the pressure written out is P + Q, and the
+// next step's Q starts from it (kept by particle id), so the Poisson step only adds each
+// step's change. Without that carry-over it re-added its share of the pressure every step
+// as a uniform velocity kick after the viscous solve, which the walls never resisted:
+// the first fluid row ran 50 % fast (centre velocity -2.9 %, dP/dx -8 %).
+// Walls are a zero-normal-gradient boundary for Q: a wall particle next to the fluid takes
+// the weighted mean of its fluid neighbours' Q, so the gradient at the first fluid row has
+// its full support (with fluid neighbours only it saw 85 % of a linear Q's gradient).
 //
 // Opt-in (fluid.stokes_iterations, default 0) while it is young: on the straight path it
-// takes the centre-velocity error from -28 % to -2.9 % with 8 iterations, but with a
-// moving free-slip wall (Couette with a slipping plate) it blows up within ten steps.
+// takes the centre-velocity error from -28 % to -2.6 % and dP/dx from -80 % to -3.2 % with
+// 8 iterations, but with a moving free-slip wall (Couette with a slipping plate) it blows
+// up within ten steps, and omega 0.8 diverges at l0 = 0.125 mm (0.5 runs).
 #include <vector>
 
 #include "core/ParticleSet.h"
@@ -39,12 +45,16 @@ class StokesPressure {
                                   double density, const Vec2& gravity, double dt);
   // Q of particle i of the current ordering (0 for particles it has not seen).
   double at(const ParticleSet& particles, std::size_t i) const;
+  // The next step's Q starts from this step's whole pressure (particles.pressure, P + Q).
+  void carryOver(const ParticleSet& particles);
 
  private:
   StokesPressureSettings settings_;
   std::vector<double> byId_;
   std::vector<double> q_, average_;
   std::vector<Vec2> force_, start_, startPosition_;
+
+  void extendToWalls(const ParticleSet& particles, const Neighbourhood& nb);
 };
 
 }  // namespace fibermps

@@ -1,45 +1,50 @@
 // Straight path (paper 4.1) with implicit and with explicit viscosity: steps, wall time
-// and the centre-velocity error against Poiseuille (1.5 x mean) at x = 20 mm, averaged
-// over 0.06-0.08 s. Explicit viscosity needs dt ~ 6e-8 s (1.4 million steps to 0.08 s):
-// it is run for a short time and its step count and wall time are extrapolated.
-// Not a test: prints figures. Usage: bench_straight_path [scenes dir]
+// and the Poiseuille figures at x = 20 mm over 0.06-0.08 s (centre velocity against
+// 1.5 x mean, profile L2, dP/dx against 12 mu U / W^2). Explicit viscosity needs
+// dt ~ 6e-8 s (1.4 million steps to 0.08 s): it is run for a short time and its step count
+// and wall time are extrapolated. With --convergence the implicit run is repeated at
+// l0 = 0.5 and 0.125 mm (the fine one takes about half an hour on one core).
+// Not a test: prints figures. Usage: bench_straight_path [--convergence] [scenes dir]
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "support/ChannelMetrics.h"
 #include "support/RunScene.h"
 
 namespace {
 
 using namespace fibermps;
 
-// Centre velocity of a probe profile against 1.5 x mean (Poiseuille).
-double centreError(const std::filesystem::path& csv, double mean) {
-  const std::vector<double> u = testing::readCsv(csv).column("velocity_x");
-  if (u.size() < 2) return NAN;
-  const std::size_t n = u.size();
-  const double centre = n % 2 ? u[n / 2] : 0.5 * (u[n / 2 - 1] + u[n / 2]);
-  return (centre - 1.5 * mean) / (1.5 * mean);
+void printImplicit(const std::string& label, const RunSummary& run, const std::filesystem::path& dir) {
+  const testing::ChannelFigures f =
+      testing::channelFigures(dir, "probe_profile_x20.csv", "probe_pressure_centre.csv", 0.5, 5e-3, 200.0);
+  std::printf("%-18s %10ld %10.1f %10.4f %+11.2f%% %9.2f%% %+9.2f%%  %s %s\n", label.c_str(), run.steps,
+              run.wallSeconds, run.simulatedTime, 100 * f.centreError, 100 * f.profileL2, 100 * f.gradientError,
+              run.status.c_str(), run.message.c_str());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string scenes = argc > 1 ? argv[1] : FIBERMPS_SCENES_DIR;
+  bool convergence = false;
+  std::string scenes = FIBERMPS_SCENES_DIR;
+  for (int k = 1; k < argc; ++k) {
+    if (std::strcmp(argv[k], "--convergence") == 0) convergence = true;
+    else scenes = argv[k];
+  }
   const std::string scene = scenes + "/straight_path.json";
-  std::filesystem::path implicitDir, explicitDir;
-  std::printf("%-10s %10s %12s %10s %14s  %s\n", "viscosity", "steps", "wall s", "sim s", "centre error", "status");
+  std::printf("%-18s %10s %10s %10s %12s %10s %10s  %s\n", "run", "steps", "wall s", "sim s", "centre", "L2",
+              "dP/dx", "status");
 
+  std::filesystem::path implicitDir, explicitDir;
   const RunSummary implicitRun = testing::runSceneFile(scene, {"fluid.viscosity_scheme=implicit"}, implicitDir);
-  std::printf("%-10s %10ld %12.1f %10.4f %13.1f%%  %s %s\n", "implicit", implicitRun.steps,
-              implicitRun.wallSeconds, implicitRun.simulatedTime,
-              100 * centreError(implicitDir / "probe_profile_x20.csv", 0.5), implicitRun.status.c_str(),
-              implicitRun.message.c_str());
+  printImplicit("implicit 0.25 mm", implicitRun, implicitDir);
+  std::filesystem::remove_all(implicitDir);
 
   const double shortEnd = 2e-4;
   const RunSummary explicitRun = testing::runSceneFile(
@@ -47,12 +52,23 @@ int main(int argc, char** argv) {
               "output.every=" + std::to_string(shortEnd), "analysis.probes=[]"},
       explicitDir);
   const double scale = 0.08 / std::max(explicitRun.simulatedTime, 1e-12);
-  std::printf("%-10s %10.0f %12.1f %10.4f %14s  %s (extrapolated x%.0f from %ld steps to %.1e s)\n", "explicit",
-              explicitRun.steps * scale, explicitRun.wallSeconds * scale, 0.08, "n/a",
-              explicitRun.status.c_str(), scale, explicitRun.steps, explicitRun.simulatedTime);
+  std::printf("%-18s %10.0f %10.1f %10.4f %12s %10s %10s  %s (extrapolated x%.0f from %ld steps to %.1e s)\n",
+              "explicit 0.25 mm", explicitRun.steps * scale, explicitRun.wallSeconds * scale, 0.08, "n/a", "n/a",
+              "n/a", explicitRun.status.c_str(), scale, explicitRun.steps, explicitRun.simulatedTime);
   if (implicitRun.steps > 0)
     std::printf("step ratio explicit / implicit: %.0f\n", explicitRun.steps * scale / implicitRun.steps);
-  std::filesystem::remove_all(implicitDir);
   std::filesystem::remove_all(explicitDir);
+
+  if (convergence)
+    for (double l0 : {0.5e-3, 0.125e-3}) {
+      std::vector<std::string> overrides = testing::straightPathAtSpacing(l0);
+      overrides.push_back("fluid.viscosity_scheme=implicit");
+      // At 0.125 mm the scene's Uzawa relaxation 0.8 diverges in the second step.
+      if (l0 < 0.2e-3) overrides.push_back("fluid.stokes_relaxation=0.5");
+      std::filesystem::path dir;
+      const RunSummary run = testing::runSceneFile(scene, overrides, dir);
+      printImplicit("implicit " + std::to_string(l0 * 1e3).substr(0, 5) + " mm", run, dir);
+      std::filesystem::remove_all(dir);
+    }
   return 0;
 }
