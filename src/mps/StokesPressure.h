@@ -18,8 +18,8 @@
 // its full support (with fluid neighbours only it saw 85 % of a linear Q's gradient).
 //
 // Opt-in (fluid.stokes_iterations, default 0) while it is young: on the straight path it
-// takes the centre-velocity error from -28 % to -2.6 % and dP/dx from -80 % to -3.2 % with
-// 8 iterations, but with a moving free-slip wall (Couette with a slipping plate) it blows
+// takes the centre-velocity error from -28 % to -1.0 % and dP/dx from -80 % to -3.4 % with
+// 12 iterations, but with a moving free-slip wall (Couette with a slipping plate) it blows
 // up within ten steps, and omega 0.8 diverges at l0 = 0.125 mm (0.5 runs).
 #include <vector>
 

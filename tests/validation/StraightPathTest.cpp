@@ -1,10 +1,9 @@
 // The straight path of paper 4.1 (scenes/straight_path.json, l0 = 0.25 mm, 200 Pa s,
-// 0.5 m/s, implicit viscosity with 8 Stokes-pressure iterations per step). The issue's
-// targets are a centre velocity within 2 % of 1.5 U, a profile L2 error below 3 % and
-// dP/dx within 5 % of 12 mu U / W^2; measured now -2.57 %, 1.63 % and -3.2 % (the paper:
-// -8.7 % at the centre). The L2 and dP/dx bounds are the targets; the centre bound is 3 %,
-// what is reached with a small margin: the figure moves by about 1 % with the time step
-// (-0.2 %, -2.6 %, -1.6 % at Courant 0.195, 0.2, 0.205), so 2 % is met on average only.
+// 0.5 m/s, implicit viscosity with 12 Stokes-pressure iterations per step). The bounds are
+// the targets: a centre velocity within 2 % of 1.5 U, a profile L2 error below 3 %
+// and dP/dx within 5 % of 12 mu U / W^2; measured now -1.04 %, 1.14 % and -3.35 % (the
+// paper: -8.7 % at the centre). The centre figure moves by about 0.5 % with the time step
+// (-0.49 %, -1.04 %, -1.54 % at Courant 0.195, 0.2, 0.205; dP/dx +0.1 %, -3.35 %, -3.25 %).
 // The plain implicit step (no Stokes pressure) gives -28 %, 25 % and -80 %.
 #include <gtest/gtest.h>
 
@@ -27,7 +26,7 @@ TEST(StraightPath, PoiseuilleProfileAndFountainFlow) {
   std::printf("straight path: centre %.2f %%, profile L2 %.2f %%, dP/dx %.3g Pa/m (%.1f %% off %.3g), %ld steps\n",
               100 * f.centreError, 100 * f.profileL2, f.gradient, 100 * f.gradientError, -12 * mu * U / (W * W),
               s.steps);
-  EXPECT_LT(std::abs(f.centreError), 0.03);
+  EXPECT_LT(std::abs(f.centreError), 0.02);
   EXPECT_LT(f.profileL2, 0.03);
   EXPECT_LT(std::abs(f.gradientError), 0.05);
 
