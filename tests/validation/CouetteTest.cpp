@@ -64,6 +64,23 @@ TEST(Couette, FreeSlipPlateExertsNoShear) {
   std::filesystem::remove_all(dir);
 }
 
+// The same with the Stokes pressure (straight_path.json's 12 Uzawa iterations): a moving
+// free-slip wall leaves the fluid a cheap way to compress beside it, and the Uzawa update
+// must be gentler there: omega 0.3 runs (and is asserted here), 0.5 and the default 0.8
+// blow up within four steps.
+TEST(Couette, FreeSlipPlateWithStokesPressure) {
+  std::filesystem::path dir;
+  const RunSummary s = runSceneFile(sceneFile("couette.json"),
+                                    {"geometry.walls.1.slip=true", "fluid.stokes_iterations=12",
+                                     "fluid.stokes_relaxation=0.3"},
+                                    dir);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  const double error = profileError(dir / "probe_profile.csv", [](double) { return -V; });
+  std::printf("couette, free-slip top plate, Stokes pressure: L2 deviation from -V %.4f %% of V\n", 100 * error);
+  EXPECT_LT(error, 0.01);
+  std::filesystem::remove_all(dir);
+}
+
 class CouetteStartup : public ::testing::TestWithParam<const char*> {};
 
 // nu = 1e-4 m^2/s: the transient lasts ~H^2/(pi^2 nu) = 0.025 s = 250 steps of 1e-4 s.
