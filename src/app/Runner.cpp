@@ -144,6 +144,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     if (const FiberCoupler* rigid = simulation.rigid()) {
       summary.maxFiberContacts = rigid->stats().maxContacts;
       summary.maxOutOfPlane = rigid->stats().maxOutOfPlane;
+      summary.fluidMovedOutOfFibers = solver.stats().fluidMovedOutOfFibers;
     }
     const FluidStats& stats = solver.stats();
     summary.status = status;

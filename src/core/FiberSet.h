@@ -31,6 +31,9 @@ struct FiberSet {
   // rate scales as lever / N^2, Jeffery's as 1 / N^2, so one value serves every aspect
   // ratio: 0.15, set on the aspect-4 orbit (0.1: r_e 8.8, 0.2: 3.0); see scenes/README.md.
   double lever = 0.15;
+  // Fluid clearance, in l0: after Bullet has moved the fibers, a fluid particle closer than
+  // this to a fiber particle is moved out to it (see mps/FiberClearance.h). 0: off.
+  double clearance = 0.5;
   std::vector<Fiber> fibers;
 
   bool empty() const { return fibers.empty(); }

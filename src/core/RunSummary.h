@@ -34,6 +34,7 @@ struct RunSummary {
   std::size_t fibers = 0;
   int maxFiberContacts = 0;        // most touching contact points at one step
   double maxOutOfPlane = 0.0;      // Bullet's largest z drift (should stay 0)
+  long fluidMovedOutOfFibers = 0;  // resin particle moves by the fiber clearance, whole run
   std::vector<double> jefferyPeriods;         // per fiber, s (0: not yet half a turn)
   std::vector<double> jefferyAspectRatios;    // r_e from the period
   std::string status = "ok";     // ok | invalid | unstable | error

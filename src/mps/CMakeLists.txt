@@ -1,6 +1,7 @@
 add_library(fibermps_mps
   CholmodSolver.cpp
   CollisionGuard.cpp
+  FiberClearance.cpp
   ConjugateGradientSolver.cpp
   FluidSolver.cpp
   FreeSurface.cpp

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "mps/CollisionGuard.h"
+#include "mps/FiberClearance.h"
 #include "mps/FreeSurface.h"
 #include "mps/Operators.h"
 #include "mps/PressureCorrection.h"
@@ -35,6 +36,7 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
 std::vector<std::string> FluidSolver::stages() const {
   std::vector<std::string> names = {"neighbour search", "predictor", "free surface",
                                     "pressure assemble", "pressure solve", "correction"};
+  if (fibers_ && fibers_->clearance > 0.0) names.insert(names.begin() + 1, "fiber clearance");
   if (wallMotion_.any()) names.push_back("moving walls");
   if (emitter_) names.push_back("inflow");
   return names;
@@ -78,6 +80,10 @@ StepOutcome FluidSolver::step(double dt) {
   {
     ScopedStageTimer t(timers_, "neighbour search");
     searchNeighbours();
+  }
+  if (fibers_ && fibers_->clearance > 0.0) {
+    ScopedStageTimer t(timers_, "fiber clearance");
+    stats_.fluidMovedOutOfFibers += keepFluidOutOfFibers(particles_, nb, fibers_->clearance * kernel_.l0, scratch_);
   }
   {
     ScopedStageTimer t(timers_, "predictor");

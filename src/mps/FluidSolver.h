@@ -29,6 +29,7 @@ struct FluidStats {
   long explicitViscositySteps = 0;
   long implicitViscositySteps = 0;
   long viscosityIterationsTotal = 0;
+  long fluidMovedOutOfFibers = 0;  // particle moves by the fiber clearance
 };
 
 struct StepOutcome {
@@ -54,7 +55,10 @@ class FluidSolver {
   InflowEmitter* emitter() { return emitter_.get(); }
   // Fibers to keep rigid inside the implicit viscous solve (the rigid stage runs after
   // step(); see app/Simulation). fibers must outlive the solver.
-  void setFibers(const FiberSet* fibers) { implicitViscosity_.setFibers(fibers, settings_.fluid.density); }
+  void setFibers(const FiberSet* fibers) {
+    fibers_ = fibers;
+    implicitViscosity_.setFibers(fibers, settings_.fluid.density);
+  }
 
  private:
   void searchNeighbours();
@@ -68,6 +72,7 @@ class FluidSolver {
   SolverSettings settings_;
   std::unique_ptr<LinearSolver> pressureSolver_;
   ImplicitViscosity implicitViscosity_;
+  const FiberSet* fibers_ = nullptr;  // none: a scene without fibers
   StokesPressure stokesPressure_;
   std::unique_ptr<InflowEmitter> emitter_;  // only when the scene has inflow
   WallMotion wallMotion_;

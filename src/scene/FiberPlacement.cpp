@@ -146,6 +146,7 @@ FiberSet placeFibers(const Scene& scene, BuiltGeometry& geometry, SceneErrors& e
   fibers.spacing = scene.spacing;
   fibers.friction = scene.fibers.friction;
   fibers.lever = scene.fibers.lever;
+  fibers.clearance = scene.fibers.clearance;
   if (!scene.fibers.present) return fibers;
   Placer placer(scene, geometry, fibers);
   for (const ExplicitFiberSpec& e : scene.fibers.explicitFibers) {

@@ -59,6 +59,7 @@ struct FiberSpec {
   int particlesPerFiber = 4;
   double friction = 0.0;
   double lever = 0.15;
+  double clearance = 0.5;
   std::vector<ExplicitFiberSpec> explicitFibers;
   std::vector<FiberGenerateSpec> generate;
 };

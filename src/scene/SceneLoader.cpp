@@ -140,6 +140,7 @@ void readFibers(JsonNode& top, FiberSpec& spec) {
   spec.particlesPerFiber = static_cast<int>(fibers.integer("particles_per_fiber", 4, 2, 400));
   spec.friction = fibers.number("friction", 0.0, Range::nonNegative());
   spec.lever = fibers.number("hydrodynamic_lever", 0.15, Range::closed(0.0, 1.0));
+  spec.clearance = fibers.number("fluid_clearance", 0.5, Range::closed(0.0, 0.8));
   for (JsonNode& f : fibers.objects("explicit", false)) {
     ExplicitFiberSpec fiber;
     fiber.path = f.path();

@@ -36,6 +36,7 @@ std::string summaryToJson(const RunSummary& s) {
     fibers["count"] = s.fibers;
     fibers["max_contacts"] = s.maxFiberContacts;
     fibers["max_out_of_plane"] = s.maxOutOfPlane;
+    fibers["fluid_moved_out"] = s.fluidMovedOutOfFibers;
     if (!s.jefferyPeriods.empty()) {
       fibers["jeffery_period"] = s.jefferyPeriods;
       fibers["jeffery_effective_aspect_ratio"] = s.jefferyAspectRatios;
