@@ -3,7 +3,7 @@
 // 1.5 x mean, profile L2, dP/dx against 12 mu U / W^2). Explicit viscosity needs
 // dt ~ 6e-8 s (1.4 million steps to 0.08 s): it is run for a short time and its step count
 // and wall time are extrapolated. With --convergence the implicit run is repeated at
-// l0 = 0.5 and 0.125 mm (the fine one takes about half an hour on one core).
+// l0 = 0.5 and 0.125 mm (the fine one takes about 35 minutes on one core).
 // Not a test: prints figures. Usage: bench_straight_path [--convergence] [scenes dir]
 #include <chrono>
 #include <cmath>
