@@ -1,8 +1,8 @@
 add_library(fibermps_mps
   CholmodSolver.cpp
   CollisionGuard.cpp
-  FiberClearance.cpp
   ConjugateGradientSolver.cpp
+  FiberClearance.cpp
   FluidSolver.cpp
   FreeSurface.cpp
   InflowEmitter.cpp

@@ -14,8 +14,9 @@
 
 namespace fibermps {
 
-// Returns how many fluid particles were moved. scratch holds the moves (Jacobi style).
+// Returns how many fluid particles were moved. move receives the moves (Jacobi style:
+// each from the positions before any of them).
 int keepFluidOutOfFibers(ParticleSet& particles, const Neighbourhood& nb, double clearance,
-                         std::vector<Vec2>& scratch);
+                         std::vector<Vec2>& move);
 
 }  // namespace fibermps

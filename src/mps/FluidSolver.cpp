@@ -36,7 +36,7 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
 std::vector<std::string> FluidSolver::stages() const {
   std::vector<std::string> names = {"neighbour search", "predictor", "free surface",
                                     "pressure assemble", "pressure solve", "correction"};
-  if (fibers_ && fibers_->clearance > 0.0) names.insert(names.begin() + 1, "fiber clearance");
+  if (clearsFibers()) names.insert(names.begin() + 1, "fiber clearance");
   if (wallMotion_.any()) names.push_back("moving walls");
   if (emitter_) names.push_back("inflow");
   return names;
@@ -81,7 +81,7 @@ StepOutcome FluidSolver::step(double dt) {
     ScopedStageTimer t(timers_, "neighbour search");
     searchNeighbours();
   }
-  if (fibers_ && fibers_->clearance > 0.0) {
+  if (clearsFibers()) {
     ScopedStageTimer t(timers_, "fiber clearance");
     stats_.fluidMovedOutOfFibers += keepFluidOutOfFibers(particles_, nb, fibers_->clearance * kernel_.l0, scratch_);
   }

@@ -62,6 +62,7 @@ class FluidSolver {
 
  private:
   void searchNeighbours();
+  bool clearsFibers() const { return fibers_ && fibers_->clearance > 0.0; }
   // Number density at r*; false (with the diagnosis in problem) when the predictor has
   // thrown a particle out of the domain or produced non-finite positions.
   bool updateNumberDensity(std::string& problem);
