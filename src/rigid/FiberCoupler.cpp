@@ -7,14 +7,16 @@
 
 namespace fibermps {
 namespace {
-constexpr int kSubsteps = 4;
+constexpr int kSubsteps = 8;
 }
 
 FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls, const Domain& domain)
     : fibers_(fibers), domain_(domain), world_(std::make_unique<BulletWorld2D>(fibers.spacing)) {
   // Bullet finds one contact point per capsule pair and step: fibers side by side, pushed
   // together by the fluid every step, scissored into each other by 20 % of a diameter.
-  // Four substeps find the contact again as the fibers turn (dense pack: 0.72 -> 0.97).
+  // Substeps find the contact again as the fibers turn (dense pack, one seed: 0.72 -> 0.97
+  // with four); eight keep 20 packings (seeds 1-20) at >= 0.938 diameters, four let seven
+  // of them reach 0.83-0.94 and sixteen are no better (0.922).
   world_->setSubsteps(kSubsteps);
   const double radius = 0.5 * fibers.spacing;
   // Contacts combine two bodies' friction as a product: sqrt on each gives the scene's

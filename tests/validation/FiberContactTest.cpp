@@ -89,10 +89,10 @@ TEST(FiberContact, TwoFibersInShearNeverOverlapAndKeepRotating) {
 }
 
 // 5 mm x 2.5 mm periodic shear box, 40 % of its area fiber (4-particle fibers), the random
-// packings of seeds 1-8. Before the fiber clearance (mps/FiberClearance.h) 7 of seeds 1-20
-// went unstable before 2000 steps (resin squeezed under a fiber to n/n0 > 3); with it all
-// of seeds 1-30 run. Closest approach over seeds 1-20: 13 at 0.95-0.98 diameters, the rest
-// 0.83-0.94 (seed 12 worst): Bullet does not hold every packed pair apart yet.
+// packings of seeds 1-20. Before the fiber clearance (mps/FiberClearance.h) 7 of them went
+// unstable before 2000 steps (resin squeezed under a fiber to n/n0 > 3); with it seeds
+// 1-30 all run. Closest approach: 0.938-0.980 diameters with 8 Bullet substeps (with 4,
+// seven packings reached 0.83-0.94).
 class DensePack : public ::testing::TestWithParam<int> {};
 
 TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
@@ -127,12 +127,12 @@ TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
   EXPECT_TRUE(w.finite);
   // Looser than the 2 % of the pair tests: packed fibers are pushed together by the fluid
   // every step and Bullet makes one contact point per capsule pair and substep, so a
-  // fiber wedged between others overlaps them by a few per cent (seeds 1-8: 0.943-0.970).
+  // fiber wedged between others overlaps them by a few per cent (seeds 4 and 9: 0.938).
   EXPECT_GE(w.closest, 0.93);
   // Centres at least 0.4 l0 from the wall surfaces at |y| = 1.25 mm (overlap < 10 % of l0).
   EXPECT_LT(w.maxAbsY, 1.25e-3 - 0.4 * 0.25e-3) << "a fiber pressed into a wall";
 }
 
-INSTANTIATE_TEST_SUITE_P(Seeds, DensePack, ::testing::Range(1, 9));
+INSTANTIATE_TEST_SUITE_P(Seeds, DensePack, ::testing::Range(1, 21));
 
 }  // namespace fibermps
