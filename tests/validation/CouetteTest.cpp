@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "support/RunScene.h"
 
@@ -54,32 +56,29 @@ TEST(Couette, SteadyProfileIsLinearAt200PaS) {
 }
 
 // A free-slip top plate exerts no shear: the fluid ends up moving with the bottom plate.
-TEST(Couette, FreeSlipPlateExertsNoShear) {
+// Run with the plain implicit step, and with the Stokes pressure (straight_path.json's 12
+// Uzawa iterations): a moving free-slip wall leaves the fluid a cheap way to compress
+// beside it, so the Uzawa update must be gentler there: omega 0.3 runs (and is asserted
+// here), 0.5 and the default 0.8 blow up within four steps.
+class CouetteFreeSlip : public ::testing::TestWithParam<std::vector<std::string>> {};
+
+TEST_P(CouetteFreeSlip, PlateExertsNoShear) {
+  std::vector<std::string> overrides = GetParam();
+  overrides.push_back("geometry.walls.1.slip=true");
   std::filesystem::path dir;
-  const RunSummary s = runSceneFile(sceneFile("couette.json"), {"geometry.walls.1.slip=true"}, dir);
+  const RunSummary s = runSceneFile(sceneFile("couette.json"), overrides, dir);
   ASSERT_EQ(s.status, "ok") << s.message;
   const double error = profileError(dir / "probe_profile.csv", [](double) { return -V; });
-  std::printf("couette, free-slip top plate: L2 deviation from -V %.3f %% of V\n", 100 * error);
+  std::printf("couette, free-slip top plate (%zu more overrides): L2 deviation from -V %.4f %% of V\n",
+              GetParam().size(), 100 * error);
   EXPECT_LT(error, 0.01);
   std::filesystem::remove_all(dir);
 }
 
-// The same with the Stokes pressure (straight_path.json's 12 Uzawa iterations): a moving
-// free-slip wall leaves the fluid a cheap way to compress beside it, and the Uzawa update
-// must be gentler there: omega 0.3 runs (and is asserted here), 0.5 and the default 0.8
-// blow up within four steps.
-TEST(Couette, FreeSlipPlateWithStokesPressure) {
-  std::filesystem::path dir;
-  const RunSummary s = runSceneFile(sceneFile("couette.json"),
-                                    {"geometry.walls.1.slip=true", "fluid.stokes_iterations=12",
-                                     "fluid.stokes_relaxation=0.3"},
-                                    dir);
-  ASSERT_EQ(s.status, "ok") << s.message;
-  const double error = profileError(dir / "probe_profile.csv", [](double) { return -V; });
-  std::printf("couette, free-slip top plate, Stokes pressure: L2 deviation from -V %.4f %% of V\n", 100 * error);
-  EXPECT_LT(error, 0.01);
-  std::filesystem::remove_all(dir);
-}
+INSTANTIATE_TEST_SUITE_P(Schemes, CouetteFreeSlip,
+                         ::testing::Values(std::vector<std::string>{},
+                                           std::vector<std::string>{"fluid.stokes_iterations=12",
+                                                                    "fluid.stokes_relaxation=0.3"}));
 
 class CouetteStartup : public ::testing::TestWithParam<const char*> {};
 
