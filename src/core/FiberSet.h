@@ -29,8 +29,9 @@ struct FiberSet {
   // when it lies along the flow and locks at a small angle; at the geometric surface (0.5)
   // it turns 4x too fast there (that solve has no incompressibility). The aligned rotation
   // rate scales as lever / N^2, Jeffery's as 1 / N^2, so one value serves every aspect
-  // ratio: 0.15, set on the aspect-4 orbit (0.1: r_e 8.8, 0.2: 3.0); see scenes/README.md.
-  double lever = 0.15;
+  // ratio: 0.1, set on the aspect-4 orbit (first half-turn 0.034 s against Jeffery's 0.027;
+  // 0.15 turns later half-turns in 0.01 s, r_e 1.4); see scenes/README.md.
+  double lever = 0.1;
   // Fluid clearance, in l0: after Bullet has moved the fibers, a fluid particle closer than
   // this to a fiber particle is moved out to it (see mps/FiberClearance.h). 0: off.
   double clearance = 0.5;

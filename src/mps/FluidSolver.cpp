@@ -31,11 +31,17 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
   // close in during the predictor (checked each step, rebuilt when exceeded).
   searchRadius_ = kernel_.re + (2.0 * settings_.time.courant + 0.2) * kernel_.l0;
   if (settings_.inflow.enabled) emitter_ = std::make_unique<InflowEmitter>(settings_.inflow, particles_, kernel_.l0);
+  // A container the fluid fills, with nothing flowing in and no wall moving away, keeps no
+  // free surface to find (see fluidFillsContainer).
+  findsFreeSurface_ = emitter_ || !wallMotion_.onlySlidesAlongPeriodicAxes(domain_) ||
+                      !fluidFillsContainer(particles_, domain_, 2.0 * kernel_.l0);
+  if (!findsFreeSurface_) std::fill(particles_.freeSurface.begin(), particles_.freeSurface.end(), 0);
 }
 
 std::vector<std::string> FluidSolver::stages() const {
-  std::vector<std::string> names = {"neighbour search", "predictor", "free surface",
+  std::vector<std::string> names = {"neighbour search", "predictor", "number density",
                                     "pressure assemble", "pressure solve", "correction"};
+  if (findsFreeSurface_) names.insert(names.begin() + 3, "free surface");
   if (clearsFibers()) names.insert(names.begin() + 1, "fiber clearance");
   if (wallMotion_.any()) names.push_back("moving walls");
   if (emitter_) names.push_back("inflow");
@@ -105,21 +111,23 @@ StepOutcome FluidSolver::step(double dt) {
     }
   }
   {
-    ScopedStageTimer t(timers_, "free surface");
+    ScopedStageTimer t(timers_, "number density");
     std::string problem;
     if (!updateNumberDensity(problem)) {
       ++steps_;
       return {false, "step " + std::to_string(steps_) + ", after the predictor: " + problem};
     }
     markPressureCarriers(particles_, nb);
+  }
+  if (findsFreeSurface_) {
+    ScopedStageTimer t(timers_, "free surface");
     stats_.lastSurfaceCount =
         detectFreeSurface(particles_, neighbourCount_, kernel_, settings_.pressure.freeSurfaceBeta,
                           settings_.pressure.surfaceNeighbourRatio);
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-      if (isMovable(particles_.kind[i]) && !particles_.freeSurface[i])
-        stats_.maxPndDeviation =
-            std::max(stats_.maxPndDeviation, std::abs(particles_.pnd[i] - kernel_.n0) / kernel_.n0);
   }
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (isMovable(particles_.kind[i]) && !particles_.freeSurface[i])
+      stats_.maxPndDeviation = std::max(stats_.maxPndDeviation, std::abs(particles_.pnd[i] - kernel_.n0) / kernel_.n0);
   if (withStokes)  // the Poisson step solves for P alone; warm-start it without Q
     for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] -= stokesPressure_.at(particles_, i);
   {

@@ -78,6 +78,7 @@ class FluidSolver {
   std::unique_ptr<InflowEmitter> emitter_;  // only when the scene has inflow
   WallMotion wallMotion_;
   double searchRadius_ = 0.0;
+  bool findsFreeSurface_ = true;  // false: the fluid fills its container
 
   CellGrid grid_;
   NeighbourList neighbours_;

@@ -1,5 +1,8 @@
 #include "mps/FreeSurface.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace fibermps {
 
 int detectFreeSurface(ParticleSet& particles, const std::vector<int>& neighbourCount,
@@ -29,6 +32,53 @@ void markPressureCarriers(ParticleSet& particles, const Neighbourhood& nb) {
                      [&](int, const Vec2&, double, double) { nearFluid = true; });
     particles.carriesPressure[i] = nearFluid;
   }
+}
+
+bool fluidFillsContainer(const ParticleSet& particles, const Domain& domain, double cell) {
+  if (particles.size() == 0) return false;
+  // Cells over the particles' bounding box, padded by one cell on open axes (the outside
+  // of the walls); a periodic axis is cut into whole cells of its period.
+  Vec2 lo = particles.position[0], hi = lo;
+  for (const Vec2& p : particles.position) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  int count[2];
+  double size[2];
+  for (int a = 0; a < 2; ++a) {
+    if (domain.periodic[a]) {
+      count[a] = std::max(1, static_cast<int>(std::floor(domain.length(a) / cell)));
+      size[a] = domain.length(a) / count[a];
+      lo[a] = domain.lo[a];
+    } else {
+      lo[a] -= cell;
+      count[a] = static_cast<int>(std::ceil((hi[a] + cell - lo[a]) / cell)) + 1;
+      size[a] = cell;
+    }
+  }
+  const auto index = [&](int a, double x) {
+    return std::clamp(static_cast<int>(std::floor((x - lo[a]) / size[a])), 0, count[a] - 1);
+  };
+  std::vector<std::uint8_t> occupied(static_cast<std::size_t>(count[0]) * count[1], 0);  // 1 any, 2 movable
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    Vec2 p = particles.position[i];
+    domain.wrap(p);
+    std::uint8_t& c = occupied[static_cast<std::size_t>(index(1, p.y())) * count[0] + index(0, p.x())];
+    c = std::max<std::uint8_t>(c, isMovable(particles.kind[i]) ? 2 : 1);
+  }
+  for (int y = 0; y < count[1]; ++y)
+    for (int x = 0; x < count[0]; ++x) {
+      if (occupied[static_cast<std::size_t>(y) * count[0] + x] != 2) continue;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          int nx = x + dx, ny = y + dy;
+          if (domain.periodic[0]) nx = (nx + count[0]) % count[0];
+          if (domain.periodic[1]) ny = (ny + count[1]) % count[1];
+          if (nx < 0 || ny < 0 || nx >= count[0] || ny >= count[1]) return false;
+          if (occupied[static_cast<std::size_t>(ny) * count[0] + nx] == 0) return false;
+        }
+    }
+  return true;
 }
 
 }  // namespace fibermps

@@ -6,15 +6,19 @@ namespace fibermps {
 
 WallMotion::WallMotion(const ParticleSet& particles, std::vector<ReciprocatingWall> walls)
     : walls_(std::move(walls)) {
+  const auto moves = [&](const Vec2& v) {
+    for (int a = 0; a < 2; ++a) movesAlong_[a] = movesAlong_[a] || v[a] != 0.0;
+    any_ = any_ || v.squaredNorm() > 0.0;
+  };
   for (std::size_t i = 0; i < particles.size(); ++i)
-    if (!isMovable(particles.kind[i]) && particles.velocity[i].squaredNorm() > 0.0) any_ = true;
+    if (!isMovable(particles.kind[i])) moves(particles.velocity[i]);
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     states_.push_back({walls_[w].velocity, 0.0});
     for (int id : walls_[w].ids) {
       if (id >= static_cast<int>(wallOfId_.size())) wallOfId_.resize(id + 1, -1);
       wallOfId_[id] = static_cast<int>(w);
     }
-    any_ = any_ || walls_[w].velocity.squaredNorm() > 0.0;
+    moves(walls_[w].velocity);
   }
 }
 

@@ -4,6 +4,7 @@
 // back to where it started, turns again, and so on, landing exactly on each turn.
 #include <vector>
 
+#include "core/Domain.h"
 #include "core/ParticleSet.h"
 
 namespace fibermps {
@@ -18,6 +19,11 @@ class WallMotion {
  public:
   WallMotion(const ParticleSet& particles, std::vector<ReciprocatingWall> walls);
   bool any() const { return any_; }
+  // True when walls only slide along periodic axes (shear plates): the container keeps
+  // its shape, and no gap opens behind a wall.
+  bool onlySlidesAlongPeriodicAxes(const Domain& domain) const {
+    return (domain.periodic[0] || !movesAlong_[0]) && (domain.periodic[1] || !movesAlong_[1]);
+  }
   // Moves the wall particles by dt and sets the reciprocating ones' current velocity.
   void apply(ParticleSet& particles, double dt);
   // Distance from its start of reciprocating wall w, and its velocity now.
@@ -33,6 +39,7 @@ class WallMotion {
   std::vector<State> states_;
   std::vector<int> wallOfId_;  // by particle id, -1: moves at its own constant velocity
   bool any_ = false;
+  bool movesAlong_[2] = {false, false};  // some wall has a velocity component along x, y
 };
 
 }  // namespace fibermps

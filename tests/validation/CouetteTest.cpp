@@ -4,6 +4,7 @@
 // with explicit viscosity, and the two schemes agree.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -123,6 +124,21 @@ TEST(Couette, ImplicitAndExplicitAgree) {
   const double difference = std::sqrt(sum / profiles[0].size());
   std::printf("couette, implicit vs explicit at t = 0.01 s: L2 difference %.3f %% of V\n", 100 * difference);
   EXPECT_LT(difference, 0.01);
+}
+
+// A box the resin fills, whose plates only slide along the periodic axis, has no free
+// surface to search for; a dam break does.
+TEST(Stages, FreeSurfaceSearchOnlyWhereTheFluidHasRoom) {
+  std::filesystem::path dir;
+  const RunSummary closed = runSceneFile(sceneFile("jeffery_ar4.json"), {"time.end=1e-3"}, dir);
+  ASSERT_EQ(closed.status, "ok") << closed.message;
+  EXPECT_EQ(std::count(closed.stages.begin(), closed.stages.end(), "free surface"), 0);
+  EXPECT_EQ(std::count(closed.stages.begin(), closed.stages.end(), "number density"), 1);
+  std::filesystem::remove_all(dir);
+  const RunSummary open = runSceneFile(sceneFile("dam_break.json"), {"time.end=1e-3"}, dir);
+  ASSERT_EQ(open.status, "ok") << open.message;
+  EXPECT_EQ(std::count(open.stages.begin(), open.stages.end(), "free surface"), 1);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace fibermps
