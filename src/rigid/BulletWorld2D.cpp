@@ -22,7 +22,43 @@ struct BulletWorld2D::Impl {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<std::unique_ptr<btRigidBody>> statics;
-  std::vector<std::unique_ptr<btRigidBody>> ghosts;
+  std::vector<std::unique_ptr<btRigidBody>> images;
+  struct Image {
+    int body;
+    btVector3 offset;  // Bullet units
+  };
+  std::vector<Image> imageOf;
+
+  // Images take their bodies' current poses and velocities. Bullet does not move kinematic
+  // bodies between substeps, and before the first it sets their velocity from how far
+  // they were moved since the last step (zero here): both are put right before each
+  // substep, or a fiber meets its neighbour's image standing still (a fiber crossing the
+  // seam was hit at 0.09 m/s and overlapped the other by 6 %).
+  void followBodies() {
+    for (std::size_t i = 0; i < images.size(); ++i) {
+      const btRigidBody& body = *bodies[imageOf[i].body];
+      btRigidBody& image = *images[i];
+      btTransform t = body.getWorldTransform();
+      t.setOrigin(t.getOrigin() + imageOf[i].offset);
+      image.setWorldTransform(t);
+      image.setInterpolationWorldTransform(t);
+      image.setLinearVelocity(body.getLinearVelocity());
+      image.setAngularVelocity(body.getAngularVelocity());
+      image.setInterpolationLinearVelocity(body.getLinearVelocity());
+      image.setInterpolationAngularVelocity(body.getAngularVelocity());
+    }
+  }
+  // Drops every contact pair of an object that jumped (a seam crossing). Bullet keeps a
+  // contact point while it moves along the normal, so a point cached before a jump of one
+  // period survived with a depth of -20 spacings, and split impulse threw a fiber 4
+  // spacings in one substep.
+  void forgetContacts(btCollisionObject& object) {
+    world.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(object.getBroadphaseHandle(),
+                                                                        world.getDispatcher());
+  }
+  static void beforeSubstep(btDynamicsWorld* world, btScalar) {
+    static_cast<Impl*>(world->getWorldUserInfo())->followBodies();
+  }
 
   explicit Impl(double unitLength) : unit(unitLength) {
     world.setGravity(btVector3(0, 0, 0));  // Bullet's default is (0, -10, 0)
@@ -36,11 +72,12 @@ struct BulletWorld2D::Impl {
     // shape's size (Bullet's default 0.02: 0.04 spacings for a 4-particle fiber, so a fiber
     // moving 0.2 spacings per step reached a wall before any contact existed).
     gContactBreakingThreshold = kContactThreshold;
+    world.setInternalTickCallback(&Impl::beforeSubstep, this, /*isPreTick=*/true);
   }
   ~Impl() {
     for (auto& body : bodies) world.removeRigidBody(body.get());
     for (auto& body : statics) world.removeRigidBody(body.get());
-    for (auto& body : ghosts) world.removeRigidBody(body.get());
+    for (auto& body : images) world.removeRigidBody(body.get());
   }
 };
 
@@ -94,35 +131,26 @@ void BulletWorld2D::addStaticBox(const Vec2& centre, const Vec2& halfExtents, do
   impl_->statics.push_back(std::move(body));
 }
 
-int BulletWorld2D::addGhostRod(double length, double radius) {
-  const double u = impl_->unit;
-  auto shape = std::make_unique<btCapsuleShapeX>(radius / u, length / u);
-  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
-  auto body = std::make_unique<btRigidBody>(info);
-  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
-  body->setActivationState(DISABLE_DEACTIVATION);
-  body->setRestitution(0);
-  body->setUserIndex(-1);
-  impl_->world.addRigidBody(body.get());
-  impl_->shapes.push_back(std::move(shape));
-  impl_->ghosts.push_back(std::move(body));
-  return static_cast<int>(impl_->ghosts.size()) - 1;
+int BulletWorld2D::addImage(int body) {
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, impl_->bodies[body]->getCollisionShape());
+  auto image = std::make_unique<btRigidBody>(info);
+  image->setCollisionFlags(image->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  image->setActivationState(DISABLE_DEACTIVATION);
+  image->setRestitution(0);
+  image->setFriction(impl_->bodies[body]->getFriction());
+  image->setUserIndex(-1);
+  impl_->world.addRigidBody(image.get());
+  impl_->images.push_back(std::move(image));
+  impl_->imageOf.push_back({body, btVector3(0, 0, 0)});
+  return static_cast<int>(impl_->images.size()) - 1;
 }
 
-void BulletWorld2D::setGhostPose(int ghost, const RigidPose& pose) {
-  const double u = impl_->unit;
-  btRigidBody& b = *impl_->ghosts[ghost];
-  btTransform t;
-  t.setIdentity();
-  t.setOrigin(btVector3(pose.position.x() / u, pose.position.y() / u, 0));
-  t.setRotation(btQuaternion(btVector3(0, 0, 1), pose.angle));
-  b.setWorldTransform(t);
-  b.setInterpolationWorldTransform(t);
-  // A kinematic body's velocity enters its contacts.
-  b.setLinearVelocity(btVector3(pose.velocity.x() / u, pose.velocity.y() / u, 0));
-  b.setAngularVelocity(btVector3(0, 0, pose.angularVelocity));
-  b.setInterpolationLinearVelocity(b.getLinearVelocity());
-  b.setInterpolationAngularVelocity(b.getAngularVelocity());
+void BulletWorld2D::setImageOffset(int image, const Vec2& offset) {
+  const btVector3 scaled(offset.x() / impl_->unit, offset.y() / impl_->unit, 0);
+  if (scaled == impl_->imageOf[image].offset) return;
+  impl_->imageOf[image].offset = scaled;
+  impl_->followBodies();
+  impl_->forgetContacts(*impl_->images[image]);
 }
 
 void BulletWorld2D::setFriction(int body, double friction) { impl_->bodies[body]->setFriction(friction); }
@@ -140,6 +168,7 @@ void BulletWorld2D::teleport(int body, const Vec2& position) {
   t.setOrigin(btVector3(position.x() / u, position.y() / u, 0));
   b.setWorldTransform(t);
   b.setInterpolationWorldTransform(t);
+  impl_->forgetContacts(b);
 }
 
 // Contact points closer than this (Bullet units, i.e. spacings) count as touching: a
@@ -163,16 +192,17 @@ void BulletWorld2D::contactCounts(std::vector<int>& counts) const {
 }
 
 void BulletWorld2D::step(double dt) {
-  // Fresh fiber-fiber contact points every step: a kept point keeps the normal it was made
-  // with while the bodies turn, and an impulse along a stale normal at points that no
-  // longer face each other breaks angular momentum (4.7e-3 of it in a glancing hit). Wall
-  // contacts keep their points: a fiber resting on a wall needs the several points a
-  // manifold gathers over steps, and a wall does not conserve momentum anyway.
+  // Fresh fiber-fiber (and fiber-image) contact points every step: a kept point keeps the
+  // normal it was made with while the bodies turn, and an impulse along a stale normal at
+  // points that no longer face each other breaks angular momentum (4.7e-3 of it in a
+  // glancing hit). Wall contacts keep their points: a fiber resting on a wall needs the
+  // several points a manifold gathers over steps, and a wall does not conserve momentum.
+  // (Images are kinematic, and Bullet also flags them static as they have no mass.)
+  const auto isWall = [](const btCollisionObject* o) { return o->isStaticObject() && !o->isKinematicObject(); };
   btDispatcher& dispatcher = *impl_->world.getDispatcher();
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
     btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-    if (manifold->getBody0()->getUserIndex() >= 0 && manifold->getBody1()->getUserIndex() >= 0)
-      manifold->clearManifold();
+    if (!isWall(manifold->getBody0()) && !isWall(manifold->getBody1())) manifold->clearManifold();
   }
   if (substeps_ <= 1) impl_->world.stepSimulation(dt, 0);
   else impl_->world.stepSimulation(dt, substeps_, dt / substeps_);

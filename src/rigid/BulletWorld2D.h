@@ -29,11 +29,12 @@ class BulletWorld2D {
   int addRod(const RigidPose& pose, double length, double radius, double mass, double inertiaZ);
   // A static box (for walls): centre, half extents along its own axes, rotation in rad.
   void addStaticBox(const Vec2& centre, const Vec2& halfExtents, double angle);
-  // A kinematic copy of a rod, moved by setGhostPose: a fiber's image across a periodic
-  // seam, which pushes the fibers on the other side (ghosts do not collide with each other
-  // or with walls, and have no contacts of their own). Returns its index among ghosts.
-  int addGhostRod(double length, double radius);
-  void setGhostPose(int ghost, const RigidPose& pose);
+  // A kinematic copy of rod `body`, its image across a periodic seam: at every substep it
+  // takes the body's pose shifted by its offset, and the body's velocity, so it pushes the
+  // fibers on the other side as the body would (images do not collide with each other or
+  // with walls, and have no contacts of their own). Returns its index among images.
+  int addImage(int body);
+  void setImageOffset(int image, const Vec2& offset);
   // Coulomb friction of one body; a contact uses the product of its two bodies' values.
   void setFriction(int body, double friction);
   // Sweeps fast bodies against thin walls (continuous collision detection).

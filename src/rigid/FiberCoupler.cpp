@@ -32,11 +32,11 @@ FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls,
     world_->setFriction(body, friction);
     world_->enableSweptCollision(body, radius);
   }
-  // Bullet has no periodic images: each fiber gets a kinematic ghost per periodic axis at
-  // its image on the far side, so fibers meet across the seam too.
-  for (int a = 0; a < 2; ++a) ghostsPerFiber_ += domain.periodic[a] ? 1 : 0;
-  for (const Fiber& f : fibers.fibers)
-    for (int g = 0; g < ghostsPerFiber_; ++g) world_->addGhostRod(fibers.length(f), radius);
+  // Bullet has no periodic boundaries: each fiber gets a kinematic image per periodic axis
+  // on the far side, so fibers meet across the seam too.
+  for (int a = 0; a < 2; ++a) imagesPerFiber_ += domain.periodic[a] ? 1 : 0;
+  for (std::size_t f = 0; f < fibers.size(); ++f)
+    for (int g = 0; g < imagesPerFiber_; ++g) world_->addImage(static_cast<int>(f));
   for (const WallSlab& w : walls) {
     // The slab reaches past the ends of its segment so that corners are closed.
     const Vec2 along = (w.b - w.a).normalized();
@@ -48,20 +48,16 @@ FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls,
 
 FiberCoupler::~FiberCoupler() = default;
 
-void FiberCoupler::placeGhosts() {
+void FiberCoupler::placeImages() {
   for (std::size_t f = 0; f < fibers_.size(); ++f) {
     const Fiber& fiber = fibers_.fibers[f];
-    int g = 0;
+    int image = static_cast<int>(f) * imagesPerFiber_;
     for (int a = 0; a < 2; ++a) {
       if (!domain_.periodic[a]) continue;
-      RigidPose image;
-      image.position = fiber.centre;
+      Vec2 offset = Vec2::Zero();
       const double middle = 0.5 * (domain_.lo[a] + domain_.hi[a]);
-      image.position[a] += fiber.centre[a] < middle ? domain_.length(a) : -domain_.length(a);
-      image.angle = fiber.angle;
-      image.velocity = fiber.velocity;
-      image.angularVelocity = fiber.angularVelocity;
-      world_->setGhostPose(static_cast<int>(f) * ghostsPerFiber_ + g++, image);
+      offset[a] = fiber.centre[a] < middle ? domain_.length(a) : -domain_.length(a);
+      world_->setImageOffset(image++, offset);
     }
   }
 }
@@ -90,7 +86,7 @@ void FiberCoupler::apply(ParticleSet& particles, double dt) {
     world_->applyImpulse(static_cast<int>(f), mass * (velocity - fiber.velocity),
                          inertia * (angularVelocity - fiber.angularVelocity));
   }
-  if (ghostsPerFiber_ > 0) placeGhosts();
+  if (imagesPerFiber_ > 0) placeImages();
   world_->step(dt);
   stats_.maxOutOfPlane = std::max(stats_.maxOutOfPlane, world_->outOfPlaneDrift());
   world_->contactCounts(contacts_);

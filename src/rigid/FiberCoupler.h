@@ -33,12 +33,12 @@ class FiberCoupler {
   const RigidStats& stats() const { return stats_; }
 
  private:
-  // Moves each fiber's ghosts to its images across the periodic seams.
-  void placeGhosts();
+  // Puts each fiber's images on the far side of the periodic seams.
+  void placeImages();
 
   FiberSet& fibers_;
   Domain domain_;
-  int ghostsPerFiber_ = 0;  // one per periodic axis
+  int imagesPerFiber_ = 0;  // one per periodic axis
   std::unique_ptr<BulletWorld2D> world_;
   std::vector<Vec2> displacementSum_;
   std::vector<double> turnSum_;

@@ -35,8 +35,10 @@ class Placer {
     const Vec2 a = f.centre + fibers_.offset(f, 0), b = f.centre + fibers_.offset(f, f.count - 1);
     for (const Candidate& other : placed_) {
       const Fiber g = makeFiber(other);
-      const double d = segmentSegmentDistance(a, b, g.centre + fibers_.offset(g, 0),
-                                              g.centre + fibers_.offset(g, g.count - 1));
+      // The other fiber's image nearest to this one: fibers meet across a periodic seam.
+      const Vec2 centre = unwrapNear(g.centre, f.centre);
+      const double d = segmentSegmentDistance(a, b, centre + fibers_.offset(g, 0),
+                                              centre + fibers_.offset(g, g.count - 1));
       if (d < l0_) return "overlaps the fiber at (" + point(other.centre) + ")";
     }
     const ParticleSet& p = geometry_.particles;

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/Segment.h"
 #include "scene/SceneLoader.h"
 
 namespace fibermps {
@@ -75,6 +76,17 @@ TEST(FiberPlacement, OverlappingOrMisplacedFibersAreRefusedWithTheirPath) {
   EXPECT_NE(e.find("inside a wall"), std::string::npos) << e;
 }
 
+TEST(FiberPlacement, FibersOverlappingAcrossThePeriodicSeamAreRefused) {
+  nlohmann::json j = box();
+  // Horizontal fibers of 4 at x = 0.1 mm and 4.85 mm: 0.75 mm long, their ends 0.5 l0
+  // apart through the seam at x = 0 = 5 mm.
+  j["fibers"] = {{"explicit", {{{"center", {0.1e-3, 1.5e-3}}, {"angle_deg", 0}},
+                               {{"center", {4.85e-3, 1.5e-3}}, {"angle_deg", 0}}}}};
+  const std::string e = errors(loadSceneText(j.dump()));
+  EXPECT_NE(e.find("fibers.explicit[1]"), std::string::npos) << e;
+  EXPECT_NE(e.find("overlaps the fiber"), std::string::npos) << e;
+}
+
 TEST(FiberPlacement, GeneratedFibersReachTheirFractionWithoutOverlapAndRepeatWithTheSeed) {
   nlohmann::json j = box();
   j["fibers"] = {{"particles_per_fiber", 4},
@@ -86,6 +98,16 @@ TEST(FiberPlacement, GeneratedFibersReachTheirFractionWithoutOverlapAndRepeatWit
   ASSERT_EQ(a.geometry.particles.position.size(), b.geometry.particles.position.size());
   for (std::size_t f = 0; f < a.geometry.fibers.size(); ++f)
     EXPECT_EQ(a.geometry.fibers.fibers[f].centre, b.geometry.fibers.fibers[f].centre);
+  // No two axes closer than a diameter, across the periodic seam too.
+  const FiberSet& set = a.geometry.fibers;
+  for (const Fiber& f : set.fibers)
+    for (const Fiber& g : set.fibers) {
+      if (&f == &g) continue;
+      const Vec2 centre = f.centre + a.geometry.domain.minimumImage(g.centre - f.centre);
+      const double d = segmentSegmentDistance(f.centre + set.offset(f, 0), f.centre + set.offset(f, f.count - 1),
+                                              centre + set.offset(g, 0), centre + set.offset(g, g.count - 1));
+      EXPECT_GE(d, 0.25e-3 * (1 - 1e-12)) << "fibers at " << f.centre.transpose() << " and " << g.centre.transpose();
+    }
   j["seed"] = 2;
   const LoadedScene c = loadSceneText(j.dump());
   EXPECT_NE(a.geometry.fibers.fibers[0].centre, c.geometry.fibers.fibers[0].centre);

@@ -89,10 +89,13 @@ TEST(FiberContact, TwoFibersInShearNeverOverlapAndKeepRotating) {
 }
 
 // 5 mm x 2.5 mm periodic shear box, 40 % of its area fiber (4-particle fibers), the random
-// packings of seeds 1-20. Before the fiber clearance (mps/FiberClearance.h) 7 of them went
-// unstable before 2000 steps (resin squeezed under a fiber to n/n0 > 3); with it seeds
-// 1-30 all run. Closest approach: 0.938-0.980 diameters with 8 Bullet substeps (with 4,
-// seven packings reached 0.83-0.94).
+// packings of seeds 1-20. Seeds 1-40 all run and stay >= 0.971 diameters apart (seed 3),
+// most >= 0.99. What it took: the fiber clearance (mps/FiberClearance.h: before it, resin
+// squeezed under a fiber went past n/n0 = 3 in 7 of 20 packings); periodic images that
+// follow their fibers in every Bullet substep and drop their cached contacts when they
+// jump (before: 0.938, and a fiber thrown 4 spacings); placement that checks overlap
+// across the seam; no free-surface search in this filled box (spurious surface particles
+// pinned the pressure at 0 beside the rest of the box at MPa, which blew seed 9 up).
 class DensePack : public ::testing::TestWithParam<int> {};
 
 TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
@@ -125,10 +128,9 @@ TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
               count, w.closest, w.maxAbsY * 1e3, w.steps);
   EXPECT_EQ(w.steps, 2000);
   EXPECT_TRUE(w.finite);
-  // Looser than the 2 % of the pair tests: packed fibers are pushed together by the fluid
-  // every step and Bullet makes one contact point per capsule pair and substep, so a
-  // fiber wedged between others overlaps them by a few per cent (seeds 4 and 9: 0.938).
-  EXPECT_GE(w.closest, 0.93);
+  // Looser than the 2 % of the pair tests: a fiber wedged between two or three others,
+  // pushed together by the fluid every step, overlaps them by up to 3 % for a step.
+  EXPECT_GE(w.closest, 0.965);
   // Centres at least 0.4 l0 from the wall surfaces at |y| = 1.25 mm (overlap < 10 % of l0).
   EXPECT_LT(w.maxAbsY, 1.25e-3 - 0.4 * 0.25e-3) << "a fiber pressed into a wall";
 }
