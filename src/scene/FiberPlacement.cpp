@@ -19,6 +19,12 @@ const FluidBlockSpec* blockAt(const Scene& scene, const Vec2& q) {
   return nullptr;
 }
 
+std::string point(const Vec2& p) {
+  std::ostringstream out;
+  out << p.x() << ", " << p.y();
+  return out.str();
+}
+
 struct Candidate {
   Vec2 centre;
   double angle;
@@ -27,56 +33,22 @@ struct Candidate {
 class Placer {
  public:
   Placer(const Scene& scene, BuiltGeometry& geometry, FiberSet& fibers)
-      : scene_(scene), geometry_(geometry), fibers_(fibers), l0_(scene.spacing) {}
+      : scene_(scene), geometry_(geometry), fibers_(fibers) {}
 
   // Why a fiber cannot go there, or "" when it can.
   std::string problemWith(const Candidate& c) const {
-    const Fiber f = makeFiber(c);
-    const Vec2 a = f.centre + fibers_.offset(f, 0), b = f.centre + fibers_.offset(f, f.count - 1);
-    for (const Candidate& other : placed_) {
-      const Fiber g = makeFiber(other);
-      // The other fiber's image nearest to this one: fibers meet across a periodic seam.
-      const Vec2 centre = unwrapNear(g.centre, f.centre);
-      const double d = segmentSegmentDistance(a, b, centre + fibers_.offset(g, 0),
-                                              centre + fibers_.offset(g, g.count - 1));
-      if (d < l0_) return "overlaps the fiber at (" + point(other.centre) + ")";
-    }
-    const ParticleSet& p = geometry_.particles;
-    for (int k = 0; k < f.count; ++k) {
-      const Vec2 q = f.centre + fibers_.offset(f, k);
-      bool inFluid = false;
-      for (std::size_t i = 0; i < p.size(); ++i) {
-        const double d = geometry_.domain.minimumImage(p.position[i] - q).norm();
-        if (!isMovable(p.kind[i])) {
-          if (d < 0.99 * l0_) return "particle " + std::to_string(k) + " at (" + point(q) + ") is inside a wall";
-        } else if (d < 0.75 * l0_) {
-          inFluid = true;
-        }
-      }
-      if (!inFluid) return "particle " + std::to_string(k) + " at (" + point(q) + ") is not in the fluid";
-    }
-    return "";
+    return fiberPlacementProblem(geometry_.particles, geometry_.domain, fibers_, placed_, makeFiber(c));
   }
 
-  void accept(const Candidate& c) { placed_.push_back(c); }
-  std::size_t placedCount() const { return placed_.size(); }
+  void accept(const Candidate& c) { placed_.push_back(makeFiber(c)); }
 
   // Replaces fluid by the accepted fibers; their rigid motion fits the fluid's initial one.
   void build() {
     ParticleSet& p = geometry_.particles;
     std::vector<bool> remove(p.size(), false);
-    for (const Candidate& c : placed_) {
-      const Fiber f = makeFiber(c);
-      const Vec2 a = f.centre + fibers_.offset(f, 0), b = f.centre + fibers_.offset(f, f.count - 1);
-      for (std::size_t i = 0; i < p.size(); ++i)
-        if (p.kind[i] == ParticleKind::Fluid &&
-            segmentDistance(unwrapNear(p.position[i], f.centre), a, b) < kBand * l0_)
-          remove[i] = true;
-    }
+    for (const Fiber& f : placed_) markFluidUnder(p, geometry_.domain, fibers_, f, remove);
     p.removeIf(remove);
-    for (const Candidate& c : placed_) {
-      Fiber f = makeFiber(c);
-      f.firstId = p.nextId;
+    for (Fiber f : placed_) {
       // Rigid fit of the initial flow (Eq. 11-12 applied to the velocity field).
       Vec2 v = Vec2::Zero();
       double torque = 0.0, inertia = 0.0;
@@ -92,14 +64,7 @@ class Placer {
       }
       f.velocity = v;
       f.angularVelocity = torque / inertia;
-      const int index = static_cast<int>(fibers_.fibers.size());
-      for (int k = 0; k < f.count; ++k) {
-        const Vec2 r = fibers_.offset(f, k);
-        Vec2 q = f.centre + r;
-        geometry_.domain.wrap(q);
-        p.add(q, ParticleKind::Fiber, v + f.angularVelocity * Vec2(-r.y(), r.x()), index);
-      }
-      fibers_.fibers.push_back(f);
+      addFiber(p, geometry_.domain, fibers_, f);
     }
   }
 
@@ -111,24 +76,15 @@ class Placer {
     f.angle = c.angle;
     return f;
   }
-  Vec2 unwrapNear(const Vec2& p, const Vec2& near) const {
-    return near + geometry_.domain.minimumImage(p - near);
-  }
   Vec2 initialVelocity(const Vec2& q) const {
     const FluidBlockSpec* block = blockAt(scene_, q);
     return block ? block->velocityAt(q) : Vec2::Zero();
-  }
-  static std::string point(const Vec2& p) {
-    std::ostringstream out;
-    out << p.x() << ", " << p.y();
-    return out.str();
   }
 
   const Scene& scene_;
   BuiltGeometry& geometry_;
   FiberSet& fibers_;
-  double l0_;
-  std::vector<Candidate> placed_;
+  std::vector<Fiber> placed_;
 };
 
 double flowAngle(const Scene& scene, const Vec2& q) {
@@ -141,6 +97,53 @@ double flowAngle(const Scene& scene, const Vec2& q) {
 }
 
 }  // namespace
+
+std::string fiberPlacementProblem(const ParticleSet& particles, const Domain& domain, const FiberSet& shape,
+                                  const std::vector<Fiber>& others, const Fiber& f) {
+  const double l0 = shape.spacing;
+  const Vec2 a = f.centre + shape.offset(f, 0), b = f.centre + shape.offset(f, f.count - 1);
+  for (const Fiber& g : others) {
+    // The other fiber's image nearest to this one: fibers meet across a periodic seam.
+    const Vec2 centre = f.centre + domain.minimumImage(g.centre - f.centre);
+    const double d = segmentSegmentDistance(a, b, centre + shape.offset(g, 0), centre + shape.offset(g, g.count - 1));
+    if (d < l0) return "overlaps the fiber at (" + point(g.centre) + ")";
+  }
+  for (int k = 0; k < f.count; ++k) {
+    const Vec2 q = f.centre + shape.offset(f, k);
+    bool inFluid = false;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      const double d = domain.minimumImage(particles.position[i] - q).norm();
+      if (!isMovable(particles.kind[i])) {
+        if (d < 0.99 * l0) return "particle " + std::to_string(k) + " at (" + point(q) + ") is inside a wall";
+      } else if (d < 0.75 * l0) {
+        inFluid = true;
+      }
+    }
+    if (!inFluid) return "particle " + std::to_string(k) + " at (" + point(q) + ") is not in the fluid";
+  }
+  return "";
+}
+
+void markFluidUnder(const ParticleSet& particles, const Domain& domain, const FiberSet& shape, const Fiber& f,
+                    std::vector<bool>& remove) {
+  const Vec2 a = f.centre + shape.offset(f, 0), b = f.centre + shape.offset(f, f.count - 1);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (particles.kind[i] == ParticleKind::Fluid &&
+        segmentDistance(f.centre + domain.minimumImage(particles.position[i] - f.centre), a, b) < kBand * shape.spacing)
+      remove[i] = true;
+}
+
+void addFiber(ParticleSet& particles, const Domain& domain, FiberSet& fibers, Fiber f) {
+  f.firstId = particles.nextId;
+  const int index = static_cast<int>(fibers.fibers.size());
+  for (int k = 0; k < f.count; ++k) {
+    const Vec2 r = fibers.offset(f, k);
+    Vec2 q = f.centre + r;
+    domain.wrap(q);
+    particles.add(q, ParticleKind::Fiber, f.velocity + f.angularVelocity * Vec2(-r.y(), r.x()), index);
+  }
+  fibers.fibers.push_back(f);
+}
 
 FiberSet placeFibers(const Scene& scene, BuiltGeometry& geometry, SceneErrors& errors) {
   FiberSet fibers;

@@ -4,7 +4,12 @@
 // A fiber replaces the fluid particles within 0.55 l0 of its axis (the band removes about
 // as many particles as the fiber adds), never overlaps another fiber or a wall, and starts
 // with the rigid motion that best fits the initial fluid velocity under it.
+#include <string>
+#include <vector>
+
+#include "core/Domain.h"
 #include "core/FiberSet.h"
+#include "core/ParticleSet.h"
 #include "scene/Geometry.h"
 #include "scene/Scene.h"
 #include "scene/SceneError.h"
@@ -12,6 +17,18 @@
 namespace fibermps {
 
 FiberSet placeFibers(const Scene& scene, BuiltGeometry& geometry, SceneErrors& errors);
+
+// The pieces, shared with fibers placed during a run (scene/InflowFibers.h). Why fiber f
+// cannot go into particles: its axis comes within a diameter of one of others (across
+// periodic seams too), one of its particles within 0.99 l0 of a wall particle, or one
+// away from the fluid; "" when it can.
+std::string fiberPlacementProblem(const ParticleSet& particles, const Domain& domain, const FiberSet& shape,
+                                  const std::vector<Fiber>& others, const Fiber& f);
+// Sets remove[i] for the fluid particles within 0.55 l0 of f's axis.
+void markFluidUnder(const ParticleSet& particles, const Domain& domain, const FiberSet& shape, const Fiber& f,
+                    std::vector<bool>& remove);
+// Appends f's particles (consecutive ids), moving rigidly with f, and f to fibers.
+void addFiber(ParticleSet& particles, const Domain& domain, FiberSet& fibers, Fiber f);
 
 // Static shapes for fiber contact: one slab per polyline segment, one per resting box wall.
 std::vector<WallSlab> wallSlabs(const GeometrySpec& spec, double l0);
