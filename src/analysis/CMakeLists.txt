@@ -1,2 +1,2 @@
-add_library(fibermps_analysis JefferyOrbit.cpp LineProbe.cpp OrientationStats.cpp)
+add_library(fibermps_analysis JefferyOrbit.cpp LineProbe.cpp OrientationStats.cpp RegionOrientation.cpp)
 target_link_libraries(fibermps_analysis PUBLIC fibermps_core)

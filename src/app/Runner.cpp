@@ -82,6 +82,9 @@ std::string describeScene(const LoadedScene& loaded) {
         << " l0), rigid stage in Bullet against " << loaded.geometry.wallSlabs.size()
         << " wall slabs (friction " << fibers.friction << ")"
         << (s.jeffery.enabled ? "; Jeffery tracker writes jeffery.csv and jeffery.svg" : "") << ".";
+  if (s.fibers.inflow.enabled)
+    out << " Fibers enter with the resin: " << 100 * s.fibers.inflow.volumeFraction << " % of the inserted particles, "
+        << s.fibers.inflow.orientation << (s.fibers.inflow.orientation == "fixed" ? " angle" : "") << " orientation.";
   return out.str();
 }
 
@@ -104,7 +107,6 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
   summary.stages = simulation.stages();
   summary.stages.push_back("output");
 
-  summary.fibers = simulation.fibers().size();
   std::unique_ptr<JefferyTracker> jeffery;
   if (scene.jeffery.enabled) jeffery = std::make_unique<JefferyTracker>(scene.jeffery.shearRate, simulation.fibers());
 
@@ -116,7 +118,19 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     eventTimes.push_back(spec.start);
     eventTimes.push_back(spec.end);
   }
+  eventTimes.insert(eventTimes.end(), scene.orientation.times.begin(), scene.orientation.times.end());
   std::sort(eventTimes.begin(), eventTimes.end());
+  // Orientation statistics when the run reaches each requested time.
+  std::vector<RegionSample> orientationSamples;
+  std::size_t nextOrientation = 0;
+  std::vector<double> orientationTimes = scene.orientation.times;
+  std::sort(orientationTimes.begin(), orientationTimes.end());
+  const auto sampleOrientation = [&](double time, double eps) {
+    for (; nextOrientation < orientationTimes.size() && orientationTimes[nextOrientation] <= time + eps; ++nextOrientation) {
+      const std::vector<RegionSample> now = sampleRegions(simulation.fibers(), scene.orientation.regions, time);
+      orientationSamples.insert(orientationSamples.end(), now.begin(), now.end());
+    }
+  };
 
   const auto finish = [&](const std::string& status, const std::string& message, int code) {
     summary.message = message;
@@ -124,6 +138,13 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       if (!probe.hasSamples()) continue;
       const std::string path = (dir / ("probe_" + probe.spec().name + ".csv")).string();
       if (!writeFileAtomically(path, probe.csv())) {
+        if (code == 0) code = 1;
+        summary.message += "; cannot write " + path;
+      }
+    }
+    if (!scene.orientation.regions.empty()) {
+      const std::string path = (dir / "orientation.csv").string();
+      if (!writeFileAtomically(path, regionSamplesCsv(orientationSamples))) {
         if (code == 0) code = 1;
         summary.message += "; cannot write " + path;
       }
@@ -141,6 +162,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
         summary.jefferyAspectRatios.push_back(effectiveAspectRatio(scene.jeffery.shearRate, jeffery->period(f)));
       }
     }
+    summary.fibers = simulation.fibers().size();
     if (const FiberCoupler* rigid = simulation.rigid()) {
       summary.maxFiberContacts = rigid->stats().maxContacts;
       summary.maxOutOfPlane = rigid->stats().maxOutOfPlane;
@@ -172,7 +194,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     removeStaleFrames(dir);
     FrameWriter frames(dir.string(), scene.output.fields);
     std::unique_ptr<FiberFrameWriter> fiberFrames;
-    if (!simulation.fibers().empty()) fiberFrames = std::make_unique<FiberFrameWriter>(dir.string());
+    if (simulation.rigid()) fiberFrames = std::make_unique<FiberFrameWriter>(dir.string());
     const auto writeFrame = [&](double time) {
       ScopedStageTimer t(solver.timers(), "output");
       frames.write(particles, time);
@@ -188,6 +210,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     double time = 0.0;
     long frameIndex = 0;
     writeFrame(0.0);
+    sampleOrientation(0.0, eps);
     ProgressLine progress(options.quiet);
     while (time < end - eps) {
       if (interrupted) {
@@ -222,6 +245,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       time += dt;
       if (std::abs(time - nextEvent) <= eps) time = nextEvent;
       if (jeffery) jeffery->sample(time, simulation.fibers());
+      sampleOrientation(time, eps);
       if (!probes.empty()) {
         ScopedStageTimer t(solver.timers(), "output");
         for (LineProbe& probe : probes) probe.sample(particles, loaded.geometry.domain, time, dt);

@@ -7,9 +7,15 @@ namespace fibermps {
 Simulation::Simulation(LoadedScene& loaded)
     : particles_(loaded.geometry.particles), fibers_(loaded.geometry.fibers),
       fluid_(makeFluidSolver(loaded)) {
-  if (fibers_.empty()) return;
+  const bool fibersFromInflow = loaded.scene.fibers.inflow.enabled && fluid_->emitter();
+  if (fibers_.empty() && !fibersFromInflow) return;
   fluid_->setFibers(&fibers_);
   rigid_ = std::make_unique<FiberCoupler>(fibers_, loaded.geometry.wallSlabs, loaded.geometry.domain);
+  if (!fibersFromInflow) return;
+  inflowFibers_ = std::make_unique<InflowFibers>(loaded.scene, loaded.geometry.domain, fibers_);
+  fluid_->emitter()->onColumnInserted = [this](ParticleSet& particles, const std::vector<int>& column) {
+    inflowFibers_->onColumn(particles, column);
+  };
 }
 
 std::vector<std::string> Simulation::stages() const {

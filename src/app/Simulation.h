@@ -1,12 +1,14 @@
 #pragma once
 // One scene's solvers, stepped together: the MPS fluid step and, only when the scene has
 // fibers, the rigid stage (Bullet). A scene without fibers never builds a Bullet world.
+// Fibers that enter with the resin join the rigid stage from the step after.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "mps/FluidSolver.h"
 #include "rigid/FiberCoupler.h"
+#include "scene/InflowFibers.h"
 #include "scene/SceneLoader.h"
 
 namespace fibermps {
@@ -28,7 +30,8 @@ class Simulation {
   ParticleSet& particles_;
   FiberSet& fibers_;
   std::unique_ptr<FluidSolver> fluid_;
-  std::unique_ptr<FiberCoupler> rigid_;  // only with fibers
+  std::unique_ptr<FiberCoupler> rigid_;  // only with fibers (or fibers to come from the inflow)
+  std::unique_ptr<InflowFibers> inflowFibers_;
 };
 
 }  // namespace fibermps

@@ -18,25 +18,8 @@ FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls,
   // with four); eight keep 20 packings (seeds 1-20) at >= 0.938 diameters, four let seven
   // of them reach 0.83-0.94 and sixteen are no better (0.922).
   world_->setSubsteps(kSubsteps);
-  const double radius = 0.5 * fibers.spacing;
-  // Contacts combine two bodies' friction as a product: sqrt on each gives the scene's
-  // value between fibers, and against walls (which carry 1).
-  const double friction = std::sqrt(fibers.friction);
-  for (const Fiber& f : fibers.fibers) {
-    RigidPose pose;
-    pose.position = f.centre;
-    pose.angle = f.angle;
-    pose.velocity = f.velocity;
-    pose.angularVelocity = f.angularVelocity;
-    const int body = world_->addRod(pose, fibers.length(f), radius, fibers.mass(f), fibers.inertia(f));
-    world_->setFriction(body, friction);
-    world_->enableSweptCollision(body, radius);
-  }
-  // Bullet has no periodic boundaries: each fiber gets a kinematic image per periodic axis
-  // on the far side, so fibers meet across the seam too.
   for (int a = 0; a < 2; ++a) imagesPerFiber_ += domain.periodic[a] ? 1 : 0;
-  for (std::size_t f = 0; f < fibers.size(); ++f)
-    for (int g = 0; g < imagesPerFiber_; ++g) world_->addImage(static_cast<int>(f));
+  addBodies();
   for (const WallSlab& w : walls) {
     // The slab reaches past the ends of its segment so that corners are closed.
     const Vec2 along = (w.b - w.a).normalized();
@@ -48,8 +31,29 @@ FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls,
 
 FiberCoupler::~FiberCoupler() = default;
 
+void FiberCoupler::addBodies() {
+  const double radius = 0.5 * fibers_.spacing;
+  // Contacts combine two bodies' friction as a product: sqrt on each gives the scene's
+  // value between fibers, and against walls (which carry 1).
+  const double friction = std::sqrt(fibers_.friction);
+  for (std::size_t f = world_->bodyCount(); f < fibers_.size(); ++f) {
+    const Fiber& fiber = fibers_.fibers[f];
+    RigidPose pose;
+    pose.position = fiber.centre;
+    pose.angle = fiber.angle;
+    pose.velocity = fiber.velocity;
+    pose.angularVelocity = fiber.angularVelocity;
+    const int body = world_->addRod(pose, fibers_.length(fiber), radius, fibers_.mass(fiber), fibers_.inertia(fiber));
+    world_->setFriction(body, friction);
+    world_->enableSweptCollision(body, radius);
+    // Bullet has no periodic boundaries: each fiber gets a kinematic image per periodic
+    // axis on the far side, so fibers meet across the seam too.
+    for (int g = 0; g < imagesPerFiber_; ++g) world_->addImage(body);
+  }
+}
+
 void FiberCoupler::placeImages() {
-  for (std::size_t f = 0; f < fibers_.size(); ++f) {
+  for (std::size_t f = 0; f < static_cast<std::size_t>(world_->bodyCount()); ++f) {
     const Fiber& fiber = fibers_.fibers[f];
     int image = static_cast<int>(f) * imagesPerFiber_;
     for (int a = 0; a < 2; ++a) {
@@ -63,13 +67,15 @@ void FiberCoupler::placeImages() {
 }
 
 void FiberCoupler::apply(ParticleSet& particles, double dt) {
-  const std::size_t count = fibers_.size();
+  // Fibers inserted during this step (the inflow) have no provisional displacement yet:
+  // they keep their pose and join from the next step.
+  const std::size_t count = world_->bodyCount();
   displacementSum_.assign(count, Vec2::Zero());
   turnSum_.assign(count, 0.0);
   // Eq. 11-12 from each particle's displacement relative to its rigid place at step k.
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const int f = particles.fiberId[i];
-    if (f < 0) continue;
+    if (f < 0 || f >= static_cast<int>(count)) continue;
     const Fiber& fiber = fibers_.fibers[f];
     const Vec2 r = fibers_.offset(fiber, particles.id[i] - fiber.firstId);
     const Vec2 moved = domain_.minimumImage(particles.position[i] - (fiber.centre + r));
@@ -112,7 +118,7 @@ void FiberCoupler::apply(ParticleSet& particles, double dt) {
   stats_.maxContacts = std::max(stats_.maxContacts, contactsNow);
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const int f = particles.fiberId[i];
-    if (f < 0) continue;
+    if (f < 0 || f >= static_cast<int>(count)) continue;
     const Fiber& fiber = fibers_.fibers[f];
     const Vec2 r = fibers_.offset(fiber, particles.id[i] - fiber.firstId);
     // The body's velocity at the particle, not displacement / dt (Eq. 14): Bullet removes
@@ -123,6 +129,7 @@ void FiberCoupler::apply(ParticleSet& particles, double dt) {
     domain_.wrap(p);
     particles.position[i] = p;
   }
+  addBodies();
 }
 
 }  // namespace fibermps

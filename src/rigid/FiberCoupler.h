@@ -33,6 +33,8 @@ class FiberCoupler {
   const RigidStats& stats() const { return stats_; }
 
  private:
+  // Bodies (and periodic images) for the fibers that have none yet.
+  void addBodies();
   // Puts each fiber's images on the far side of the periodic seams.
   void placeImages();
 

@@ -1,6 +1,7 @@
 add_library(fibermps_scene
   FiberPlacement.cpp
   Geometry.cpp
+  InflowFibers.cpp
   JsonNode.cpp
   SceneLoader.cpp
   SummaryJson.cpp)

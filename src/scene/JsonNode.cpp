@@ -266,6 +266,31 @@ bool JsonNode::box(const std::string& key, Vec2& lo, Vec2& hi) {
   return true;
 }
 
+std::vector<double> JsonNode::numbers(const std::string& key, const std::vector<double>& fallback,
+                                     const Range& range) {
+  const json* v = find(key);
+  if (!v || v->is_null()) {
+    (*resolved_)[key] = fallback;
+    return fallback;
+  }
+  std::vector<double> out;
+  bool ok = v->is_array();
+  if (ok)
+    for (const json& item : *v) {
+      if (!item.is_number() || !range.contains(item.get<double>())) {
+        ok = false;
+        break;
+      }
+      out.push_back(item.get<double>());
+    }
+  if (!ok) {
+    error(key, "found " + describeJson(*v) + ", expected an array of numbers, each " + range.describe());
+    return fallback;
+  }
+  (*resolved_)[key] = *v;
+  return out;
+}
+
 std::vector<std::string> JsonNode::texts(const std::string& key,
                                          const std::vector<std::string>& fallback,
                                          const std::vector<std::string>& allowed) {

@@ -49,6 +49,8 @@ class JsonNode {
   std::vector<Vec2> points(const std::string& key, std::size_t minimum);  // required
   // A required rectangle [[xmin, ymin], [xmax, ymax]]; false (with an error) otherwise.
   bool box(const std::string& key, Vec2& lo, Vec2& hi);
+  // An array of numbers, each in range (fallback when absent).
+  std::vector<double> numbers(const std::string& key, const std::vector<double>& fallback, const Range& range);
   std::vector<std::string> texts(const std::string& key, const std::vector<std::string>& fallback,
                                  const std::vector<std::string>& allowed);
   // Reads a value that may be null (stays null in the resolved scene): [lo, hi] or nothing.

@@ -5,6 +5,7 @@
 
 #include "core/Domain.h"
 #include "analysis/LineProbe.h"
+#include "analysis/RegionOrientation.h"
 #include "core/ParticleSet.h"
 #include "mps/Settings.h"
 
@@ -53,6 +54,14 @@ struct FiberGenerateSpec {
   double angleDeg = 0.0;               // for fixed
 };
 
+// Fibers entering with the resin (scene/InflowFibers.h).
+struct InflowFiberSpec {
+  bool enabled = false;
+  double volumeFraction = 0.0;       // of the particles inserted
+  std::string orientation = "flow";  // flow | random | fixed
+  double angleDeg = 0.0;             // for fixed
+};
+
 struct FiberSpec {
   bool present = false;
   double density = 2540.0;
@@ -62,6 +71,7 @@ struct FiberSpec {
   double clearance = 0.5;
   std::vector<ExplicitFiberSpec> explicitFibers;
   std::vector<FiberGenerateSpec> generate;
+  InflowFiberSpec inflow;
 };
 
 // A scene that asks for it records the angle of every fiber at every step.
@@ -75,6 +85,12 @@ struct OutputSpec {
   std::vector<std::string> fields;
 };
 
+// Orientation statistics of the fibers in named regions at given times.
+struct OrientationSpec {
+  std::vector<OrientationRegion> regions;
+  std::vector<double> times;
+};
+
 struct Scene {
   std::string name;
   unsigned seed = 1;
@@ -86,6 +102,7 @@ struct Scene {
   JefferySpec jeffery;
   OutputSpec output;
   std::vector<LineProbeSpec> probes;
+  OrientationSpec orientation;
   std::string resolvedJson;  // the scene with every default filled in
 };
 

@@ -1,5 +1,6 @@
 #include "scene/SceneLoader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -159,8 +160,16 @@ void readFibers(JsonNode& top, FiberSpec& spec) {
     g.rejectUnknownKeys();
     spec.generate.push_back(gen);
   }
-  if (spec.explicitFibers.empty() && spec.generate.empty())
-    fibers.error("", "expected \"explicit\" or \"generate\" fibers (or leave the section out)");
+  if (std::optional<JsonNode> section = fibers.optionalObject("inflow")) {
+    JsonNode& in = *section;
+    spec.inflow.enabled = true;
+    spec.inflow.volumeFraction = in.number("volume_fraction", std::nullopt, Range::leftOpen(0.0, 0.6));
+    spec.inflow.orientation = in.choice("orientation", "flow", {"flow", "random", "fixed"});
+    spec.inflow.angleDeg = in.number("angle_deg", 0.0, Range::closed(-360.0, 360.0));
+    in.rejectUnknownKeys();
+  }
+  if (spec.explicitFibers.empty() && spec.generate.empty() && !spec.inflow.enabled)
+    fibers.error("", "expected \"explicit\", \"generate\" or \"inflow\" fibers (or leave the section out)");
   fibers.rejectUnknownKeys();
 }
 
@@ -219,6 +228,9 @@ Scene readScene(const json& root, SceneErrors& errors) {
     scene.geometry.walls.push_back(wall);
     inflow.rejectUnknownKeys();
   }
+
+  if (scene.fibers.inflow.enabled && !s.inflow.enabled)
+    top.error("fibers.inflow", "fibers can enter only with the resin: the scene has no \"inflow\" section");
 
   JsonNode time = top.object("time");
   s.time.end = time.number("end", std::nullopt, Range::positive());
@@ -285,6 +297,25 @@ Scene readScene(const json& root, SceneErrors& errors) {
     probe.rejectUnknownKeys();
     scene.probes.push_back(spec);
   }
+  for (JsonNode& region : analysis.objects("regions", false)) {
+    const std::string name = region.text("name");
+    if (!name.empty() && !std::regex_match(name, std::regex("[A-Za-z0-9_.-]+")))
+      region.error("name", "found \"" + name + "\", expected letters, digits, '_', '-' or '.'");
+    Vec2 lo, hi;
+    if (region.box("box", lo, hi)) {
+      // Rectangles of the same name make one region (a skin above and below the core).
+      auto& regions = scene.orientation.regions;
+      auto same = std::find_if(regions.begin(), regions.end(), [&](const OrientationRegion& r) { return r.name == name; });
+      if (same == regions.end()) same = regions.insert(regions.end(), OrientationRegion{name, {}});
+      same->boxes.push_back({lo, hi});
+    }
+    region.rejectUnknownKeys();
+  }
+  if (!scene.orientation.regions.empty() || analysis.has("orientation_at"))
+    scene.orientation.times =
+        analysis.numbers("orientation_at", {s.time.end}, Range::closed(0.0, std::max(s.time.end, 0.0)));
+  if (!scene.orientation.times.empty() && scene.orientation.regions.empty())
+    analysis.error("orientation_at", "there are no \"regions\" to take orientation statistics in");
   if (std::optional<JsonNode> jeffery = analysis.optionalObject("jeffery")) {
     scene.jeffery.enabled = true;
     scene.jeffery.shearRate = jeffery->number("shear_rate", std::nullopt, Range::positive());

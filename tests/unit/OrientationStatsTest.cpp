@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analysis/OrientationStats.h"
+#include "analysis/RegionOrientation.h"
 
 namespace fibermps {
 
@@ -42,6 +43,41 @@ TEST(OrientationStats, MergeWeightsByCount) {
   EXPECT_NEAR(m.a11, 0.75, 1e-12);
   EXPECT_EQ(m.counts[0], 3);
   EXPECT_EQ(m.counts[9], 1);
+}
+
+}  // namespace fibermps
+
+namespace fibermps {
+
+// A fiber counts in a region when its centre lies in one of the region's rectangles.
+TEST(RegionOrientation, FibersCountWhereTheirCentresAreAndTheCsvHasOneRowPerRegion) {
+  FiberSet set;
+  set.spacing = 1.0;
+  const auto fiber = [](double x, double y, double degrees) {
+    Fiber f;
+    f.count = 4;
+    f.centre = Vec2(x, y);
+    f.angle = degrees * M_PI / 180.0;
+    return f;
+  };
+  set.fibers = {fiber(1, 0.5, 0), fiber(2, 0.5, 180), fiber(1, 4.5, 5), fiber(1, 2.5, 90), fiber(9, 2.5, 45)};
+  const std::vector<OrientationRegion> regions = {
+      {"skin", {{Vec2(0, 0), Vec2(5, 1)}, {Vec2(0, 4), Vec2(5, 5)}}},
+      {"core", {{Vec2(0, 1), Vec2(5, 4)}}}};
+  const std::vector<RegionSample> s = sampleRegions(set, regions, 0.25);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].stats.total, 3);  // the fiber at x = 9 is in neither
+  EXPECT_EQ(s[0].stats.counts[0], 3);  // 0, 180 (= 0) and 5 degrees
+  EXPECT_NEAR(s[0].stats.a11, (2 + std::pow(std::cos(5 * M_PI / 180), 2)) / 3, 1e-12);
+  EXPECT_EQ(s[1].stats.total, 1);
+  EXPECT_EQ(s[1].stats.counts[9], 1);
+  EXPECT_NEAR(s[1].stats.a22, 1.0, 1e-12);
+  const std::string csv = regionSamplesCsv(s);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "time,region,fibers,a11,a12,a22,bin_0_10,bin_10_20,bin_20_30,bin_30_40,bin_40_50,bin_50_60,"
+            "bin_60_70,bin_70_80,bin_80_90,bin_90_100,bin_100_110,bin_110_120,bin_120_130,bin_130_140,"
+            "bin_140_150,bin_150_160,bin_160_170,bin_170_180");
+  EXPECT_NE(csv.find("\n0.25,core,1,0.000000,0.000000,1.000000,"), std::string::npos) << csv;
 }
 
 }  // namespace fibermps

@@ -211,4 +211,24 @@ TEST(SceneLoader, WallWithAStrokeBecomesAReciprocatingWall) {
   EXPECT_NE(e.find("needs a non-zero"), std::string::npos) << e;
 }
 
+// Orientation regions: rectangles of one name make one region; sample times default to
+// the end and must lie in [0, time.end]; times without regions are refused.
+TEST(SceneLoader, OrientationRegionsAndTimes) {
+  nlohmann::json j = nlohmann::json::parse(kValid);
+  j["analysis"]["regions"] = {{{"name", "skin"}, {"box", {{0, 0}, {0.2, 0.01}}}},
+                              {{"name", "core"}, {"box", {{0, 0.01}, {0.2, 0.09}}}},
+                              {{"name", "skin"}, {"box", {{0, 0.09}, {0.2, 0.1}}}}};
+  const LoadedScene s = loadSceneText(j.dump());
+  ASSERT_TRUE(s.ok()) << only(s);
+  ASSERT_EQ(s.scene.orientation.regions.size(), 2u);
+  EXPECT_EQ(s.scene.orientation.regions[0].boxes.size(), 2u);
+  EXPECT_EQ(s.scene.orientation.times, std::vector<double>{0.1});
+  j["analysis"]["orientation_at"] = {0.05, 0.2};
+  EXPECT_NE(only(loadSceneText(j.dump())).find("analysis.orientation_at: found [0.05,0.2], expected an array of numbers"),
+            std::string::npos);
+  j["analysis"].erase("regions");
+  j["analysis"]["orientation_at"] = {0.05};
+  EXPECT_NE(only(loadSceneText(j.dump())).find("no \"regions\""), std::string::npos);
+}
+
 }  // namespace fibermps

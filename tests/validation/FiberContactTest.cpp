@@ -89,8 +89,8 @@ TEST(FiberContact, TwoFibersInShearNeverOverlapAndKeepRotating) {
 }
 
 // 5 mm x 2.5 mm periodic shear box, 40 % of its area fiber (4-particle fibers), the random
-// packings of seeds 1-20. Seeds 1-40 all run and stay >= 0.966 diameters apart (seeds 6
-// and 13), 38 of them >= 0.98. What it took: the fiber clearance (mps/FiberClearance.h: before it, resin
+// packings of seeds 1-20. Seeds 1-40 all run and stay >= 0.978 diameters apart (seed 27),
+// 39 of them >= 0.98; with Bullet's bodies added in another order the minimum was 0.966. What it took: the fiber clearance (mps/FiberClearance.h: before it, resin
 // squeezed under a fiber went past n/n0 = 3 in 7 of 20 packings); periodic images that
 // follow their fibers in every Bullet substep and drop their cached contacts when they
 // jump (before: 0.938, and a fiber thrown 4 spacings); placement that checks overlap
