@@ -59,6 +59,8 @@ fibermps_test(straight_path_test LABEL validation TIMEOUT 600
   SOURCES validation/StraightPathTest.cpp LIBS fibermps_app_lib)
 fibermps_test(inflow_fibers_test LABEL validation TIMEOUT 300
   SOURCES validation/InflowFibersTest.cpp LIBS fibermps_app_lib)
+fibermps_test(fill_test LABEL validation TIMEOUT 300
+  SOURCES validation/FillTest.cpp LIBS fibermps_app_lib)
 fibermps_test(jeffery_test LABEL validation TIMEOUT 900
   SOURCES validation/JefferyTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fiber_contact_test LABEL validation TIMEOUT 900

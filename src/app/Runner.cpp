@@ -12,7 +12,9 @@
 #include "app/ProgressLine.h"
 #include "app/Simulation.h"
 #include "core/Kernel.h"
+#include "analysis/FillMonitor.h"
 #include "analysis/LineProbe.h"
+#include "analysis/RegionOrientation.h"
 #include "io/AtomicFile.h"
 #include "io/FiberFrameWriter.h"
 #include "io/FrameWriter.h"
@@ -125,15 +127,24 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
   std::size_t nextOrientation = 0;
   std::vector<double> orientationTimes = scene.orientation.times;
   std::sort(orientationTimes.begin(), orientationTimes.end());
-  const auto sampleOrientation = [&](double time, double eps) {
-    for (; nextOrientation < orientationTimes.size() && orientationTimes[nextOrientation] <= time + eps; ++nextOrientation) {
+  // Takes the samples due up to `upTo` (all of them when a run stops early), at `time`.
+  const auto sampleOrientation = [&](double time, double upTo) {
+    for (; nextOrientation < orientationTimes.size() && orientationTimes[nextOrientation] <= upTo; ++nextOrientation) {
       const std::vector<RegionSample> now = sampleRegions(simulation.fibers(), scene.orientation.regions, time);
       orientationSamples.insert(orientationSamples.end(), now.begin(), now.end());
     }
   };
 
+  std::unique_ptr<FillMonitor> fill;
+  if (scene.fill.any()) fill = std::make_unique<FillMonitor>(scene.fill, loaded.geometry.domain, scene.spacing);
+
   const auto finish = [&](const std::string& status, const std::string& message, int code) {
     summary.message = message;
+    if (fill) {
+      summary.fillWatched = true;
+      summary.fullAt = fill->fullAt();
+      summary.fillEvents = fill->eventTimes();
+    }
     for (const LineProbe& probe : probes) {
       if (!probe.hasSamples()) continue;
       const std::string path = (dir / ("probe_" + probe.spec().name + ".csv")).string();
@@ -195,7 +206,9 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     FrameWriter frames(dir.string(), scene.output.fields);
     std::unique_ptr<FiberFrameWriter> fiberFrames;
     if (simulation.rigid()) fiberFrames = std::make_unique<FiberFrameWriter>(dir.string());
+    double lastFrameTime = -1.0;
     const auto writeFrame = [&](double time) {
+      lastFrameTime = time;
       ScopedStageTimer t(solver.timers(), "output");
       frames.write(particles, time);
       if (fiberFrames) fiberFrames->write(simulation.fibers(), time);
@@ -245,7 +258,9 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       time += dt;
       if (std::abs(time - nextEvent) <= eps) time = nextEvent;
       if (jeffery) jeffery->sample(time, simulation.fibers());
-      sampleOrientation(time, eps);
+      const bool full = fill && fill->update(particles, time);
+      // A run that stops full takes the orientation statistics still due at that moment.
+      sampleOrientation(time, full ? end : time + eps);
       if (!probes.empty()) {
         ScopedStageTimer t(solver.timers(), "output");
         for (LineProbe& probe : probes) probe.sample(particles, loaded.geometry.domain, time, dt);
@@ -257,6 +272,11 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       }
       summary.simulatedTime = time;
       progress.update(solver.stepCount(), time, end, dt, particles.size());
+      if (full) {
+        if (lastFrameTime < time) writeFrame(time);
+        progress.finish();
+        return finish("ok", "the cavity is full at t = " + std::to_string(time) + " s", 0);
+      }
     }
     progress.finish();
     return finish("ok", "reached the end time", 0);

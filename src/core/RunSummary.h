@@ -37,6 +37,11 @@ struct RunSummary {
   long fluidMovedOutOfFibers = 0;  // resin particle moves by the fiber clearance, whole run
   std::vector<double> jefferyPeriods;         // per fiber, s (0: not yet half a turn)
   std::vector<double> jefferyAspectRatios;    // r_e from the period
+  // Mold filling (only when the scene asks): when the cavity was full, and each fill
+  // event's time; -1: not (yet).
+  bool fillWatched = false;
+  double fullAt = -1.0;
+  std::vector<std::pair<std::string, double>> fillEvents;
   std::string status = "ok";     // ok | invalid | unstable | error
   std::string message;
   int exitCode = 0;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/Domain.h"
+#include "analysis/FillMonitor.h"
 #include "analysis/LineProbe.h"
 #include "analysis/RegionOrientation.h"
 #include "core/ParticleSet.h"
@@ -103,6 +104,7 @@ struct Scene {
   OutputSpec output;
   std::vector<LineProbeSpec> probes;
   OrientationSpec orientation;
+  FillSpec fill;
   std::string resolvedJson;  // the scene with every default filled in
 };
 

@@ -237,6 +237,9 @@ Scene readScene(const json& root, SceneErrors& errors) {
   s.time.courant = time.number("courant", 0.2, Range::leftOpen(0.0, 1.0));
   s.time.dtMax = time.number("dt_max", 1e-3, Range::positive());
   s.time.diffusionNumber = time.number("diffusion_number", 0.2, Range::leftOpen(0.0, 0.5));
+  scene.fill.stopWhenFull = time.flag("stop_when_full", false);
+  if (scene.fill.stopWhenFull && !s.inflow.enabled)
+    time.error("stop_when_full", "only a scene with an \"inflow\" section fills a cavity");
   time.rejectUnknownKeys();
 
   JsonNode pressure = top.object("pressure");
@@ -316,6 +319,16 @@ Scene readScene(const json& root, SceneErrors& errors) {
         analysis.numbers("orientation_at", {s.time.end}, Range::closed(0.0, std::max(s.time.end, 0.0)));
   if (!scene.orientation.times.empty() && scene.orientation.regions.empty())
     analysis.error("orientation_at", "there are no \"regions\" to take orientation statistics in");
+  for (JsonNode& event : analysis.objects("fill_events", false)) {
+    FillEventSpec e;
+    e.name = event.text("name");
+    for (const FillEventSpec& other : scene.fill.events)
+      if (other.name == e.name) event.error("name", "\"" + e.name + "\" is used by another fill event");
+    event.box("box", e.lo, e.hi);
+    e.whenFull = event.choice("when", "reached", {"reached", "full"}) == "full";
+    event.rejectUnknownKeys();
+    scene.fill.events.push_back(e);
+  }
   if (std::optional<JsonNode> jeffery = analysis.optionalObject("jeffery")) {
     scene.jeffery.enabled = true;
     scene.jeffery.shearRate = jeffery->number("shear_rate", std::nullopt, Range::positive());

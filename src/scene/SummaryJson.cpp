@@ -31,6 +31,15 @@ std::string summaryToJson(const RunSummary& s) {
   j["pressure_iterations"] = {{"mean", s.solverIterationsMean}, {"max", s.solverIterationsMax}};
   j["max_pnd_deviation"] = s.maxPndDeviation;
   j["frames_written"] = s.framesWritten;
+  if (s.fillWatched) {
+    const auto timeOrNull = [](double t) { return t < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(t); };
+    nlohmann::ordered_json fill;
+    fill["full_at"] = timeOrNull(s.fullAt);
+    nlohmann::ordered_json events = nlohmann::ordered_json::object();
+    for (const auto& [name, t] : s.fillEvents) events[name] = timeOrNull(t);
+    fill["events"] = events;
+    j["fill"] = fill;
+  }
   if (s.fibers > 0) {
     nlohmann::ordered_json fibers;
     fibers["count"] = s.fibers;
