@@ -61,6 +61,9 @@ fibermps_test(inflow_fibers_test LABEL validation TIMEOUT 300
   SOURCES validation/InflowFibersTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fill_test LABEL validation TIMEOUT 300
   SOURCES validation/FillTest.cpp LIBS fibermps_app_lib)
+fibermps_test(ensemble_test LABEL validation TIMEOUT 300
+  SOURCES validation/EnsembleTest.cpp LIBS fibermps_analysis)
+add_dependencies(ensemble_test fibermps)
 fibermps_test(jeffery_test LABEL validation TIMEOUT 900
   SOURCES validation/JefferyTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fiber_contact_test LABEL validation TIMEOUT 900

@@ -1,6 +1,9 @@
 #include "analysis/RegionOrientation.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 namespace fibermps {
@@ -45,6 +48,74 @@ std::string regionSamplesCsv(const std::vector<RegionSample>& samples) {
     out << "\n";
   }
   return out.str();
+}
+
+bool parseRegionSamplesCsv(const std::string& text, std::vector<RegionSample>& samples, std::string& problem) {
+  samples.clear();
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("time,region,fibers,a11,a12,a22", 0) != 0) {
+    problem = "not an orientation CSV (expected the header time,region,fibers,a11,a12,a22,...)";
+    return false;
+  }
+  const std::size_t bins = static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) - 5;
+  long row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::istringstream cellStream(line);
+    for (std::string cell; std::getline(cellStream, cell, ',');) cells.push_back(cell);
+    if (cells.size() != 6 + bins) {
+      problem = "row " + std::to_string(row) + " has " + std::to_string(cells.size()) + " cells, expected " +
+                std::to_string(6 + bins);
+      return false;
+    }
+    RegionSample s;
+    try {
+      s.time = std::stod(cells[0]);
+      s.region = cells[1];
+      s.stats.total = std::stol(cells[2]);
+      s.stats.a11 = std::stod(cells[3]);
+      s.stats.a12 = std::stod(cells[4]);
+      s.stats.a22 = std::stod(cells[5]);
+      s.stats.binDegrees = 180.0 / bins;
+      for (std::size_t b = 0; b < bins; ++b) s.stats.counts.push_back(std::lround(std::stod(cells[6 + b]) * s.stats.total));
+    } catch (const std::exception&) {
+      problem = "row " + std::to_string(row) + " has a cell that is not a number";
+      return false;
+    }
+    samples.push_back(s);
+  }
+  return true;
+}
+
+std::vector<RegionSample> mergeRuns(const std::vector<std::vector<RegionSample>>& runs) {
+  // (region, k-th sample of it) -> the parts, in the order the first run lists them.
+  std::vector<std::pair<std::string, int>> order;
+  std::map<std::pair<std::string, int>, std::vector<RegionSample>> parts;
+  for (const std::vector<RegionSample>& run : runs) {
+    std::map<std::string, int> seen;
+    for (const RegionSample& s : run) {
+      const std::pair<std::string, int> key{s.region, seen[s.region]++};
+      if (!parts.count(key)) order.push_back(key);
+      parts[key].push_back(s);
+    }
+  }
+  std::vector<RegionSample> merged;
+  for (const auto& key : order) {
+    const std::vector<RegionSample>& p = parts[key];
+    RegionSample m;
+    m.region = key.first;
+    std::vector<OrientationStats> stats;
+    for (const RegionSample& s : p) {
+      m.time += s.time / p.size();
+      stats.push_back(s.stats);
+    }
+    m.stats = mergeOrientationStats(stats);
+    merged.push_back(m);
+  }
+  return merged;
 }
 
 }  // namespace fibermps

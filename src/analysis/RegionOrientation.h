@@ -28,5 +28,11 @@ std::vector<RegionSample> sampleRegions(const FiberSet& fibers, const std::vecto
                                         double time);
 // time, region, fibers, a11, a12, a22, then the fraction of fibers in each bin (bin_0_10, ...).
 std::string regionSamplesCsv(const std::vector<RegionSample>& samples);
+// Reads what regionSamplesCsv wrote (counts recovered from the fractions); false with a
+// one-line reason when the text is not such a CSV.
+bool parseRegionSamplesCsv(const std::string& text, std::vector<RegionSample>& samples, std::string& problem);
+// Merges runs of one scene: the k-th sample of each region across runs becomes one
+// (counts summed, tensor weighted by fibers, time the mean of the runs' times).
+std::vector<RegionSample> mergeRuns(const std::vector<std::vector<RegionSample>>& runs);
 
 }  // namespace fibermps

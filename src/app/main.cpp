@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/Ensemble.h"
 #include "app/Runner.h"
 #include "scene/SceneLoader.h"
 
@@ -18,12 +19,19 @@ constexpr int kExitInvalid = 2;
 const char* kUsage =
     "usage: fibermps run SCENE.json [--out DIR] [--set path=value ...] [--quiet]\n"
     "       fibermps check SCENE.json [--set path=value ...] [--print-scene]\n"
+    "       fibermps ensemble SCENE.json --runs N [--jobs J] [--seed0 S] [--out DIR] [--set ...]\n"
+    "       fibermps merge RUN_DIR... [--out FILE]\n"
     "       fibermps --help | --version\n"
     "\n"
     "  run     validate the scene, run it, write frames (DIR/frames.pvd), summary.json\n"
     "          DIR defaults to out/<scene name>\n"
     "  check   validate the scene and describe what would run; --print-scene prints the\n"
     "          scene with every default filled in\n"
+    "  ensemble  run seeds S, S+1, ... (S: the scene's seed) J at a time (default: the\n"
+    "          cores) into DIR/seed_<S> (DIR defaults to out/<scene name>_ensemble), then\n"
+    "          merge their orientation statistics into DIR/orientation.csv\n"
+    "  merge   merge RUN_DIR/orientation.csv of runs made elsewhere into FILE\n"
+    "          (default orientation_merged.csv) and print the table\n"
     "  --set   override one scene value before validation, e.g. --set time.end=0.5\n"
     "          or --set geometry.fluid_blocks.0.velocity=[1,0]\n"
     "\n"
@@ -54,6 +62,61 @@ int main(int argc, char** argv) {
   if (args[0] == "--version") {
     std::printf("fibermps %s\n", FIBERMPS_VERSION);
     return 0;
+  }
+  if (args[0] == "merge") {
+    std::vector<std::string> dirs;
+    std::string out = "orientation_merged.csv";
+    for (std::size_t k = 1; k < args.size(); ++k) {
+      if (args[k] == "--out") {
+        if (k + 1 >= args.size()) return usageError("--out needs a file");
+        out = args[++k];
+      } else if (!args[k].empty() && args[k][0] == '-') {
+        return usageError("unknown option \"" + args[k] + "\" for merge");
+      } else {
+        dirs.push_back(args[k]);
+      }
+    }
+    if (dirs.empty()) return usageError("merge needs at least one RUN_DIR");
+    return mergeRunDirectories(dirs, out);
+  }
+  if (args[0] == "ensemble") {
+    EnsembleOptions e;
+    const auto count = [&](std::size_t& k, const char* option, long lo, long& out) -> bool {
+      if (k + 1 >= args.size()) return false;
+      const std::string& v = args[++k];
+      char* end = nullptr;
+      out = std::strtol(v.c_str(), &end, 10);
+      (void)option;
+      return !v.empty() && *end == '\0' && out >= lo;
+    };
+    for (std::size_t k = 1; k < args.size(); ++k) {
+      const std::string& arg = args[k];
+      long v = 0;
+      if (arg == "--runs") {
+        if (!count(k, "--runs", 1, v)) return usageError("--runs needs a whole number >= 1");
+        e.runs = static_cast<int>(v);
+      } else if (arg == "--jobs") {
+        if (!count(k, "--jobs", 1, v)) return usageError("--jobs needs a whole number >= 1");
+        e.jobs = static_cast<int>(v);
+      } else if (arg == "--seed0") {
+        if (!count(k, "--seed0", 0, v)) return usageError("--seed0 needs a whole number >= 0");
+        e.seed0 = v;
+      } else if (arg == "--out") {
+        if (k + 1 >= args.size()) return usageError("--out needs a directory");
+        e.outputDir = args[++k];
+      } else if (arg == "--set") {
+        if (k + 1 >= args.size()) return usageError("--set needs path=value");
+        e.overrides.push_back(args[++k]);
+      } else if (!arg.empty() && arg[0] == '-') {
+        return usageError("unknown option \"" + arg + "\" for ensemble");
+      } else if (e.scenePath.empty()) {
+        e.scenePath = arg;
+      } else {
+        return usageError("more than one scene given (\"" + e.scenePath + "\", \"" + arg + "\")");
+      }
+    }
+    if (e.scenePath.empty()) return usageError("missing SCENE.json");
+    return runEnsemble(e);
   }
   Arguments a;
   a.command = args[0];

@@ -1,0 +1,168 @@
+#include "app/Ensemble.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "analysis/RegionOrientation.h"
+#include "io/AtomicFile.h"
+#include "scene/SceneLoader.h"
+
+extern char** environ;
+
+namespace fibermps {
+namespace {
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The last non-empty line of a run's log: its one-line result or diagnosis.
+std::string lastLine(const std::filesystem::path& log) {
+  std::istringstream in(readText(log));
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+void printTable(const std::vector<RegionSample>& merged) {
+  std::printf("%-10s %-12s %8s %8s %8s  %s\n", "time", "region", "fibers", "a11", "a12", "peak bin (deg)");
+  for (const RegionSample& s : merged) {
+    std::size_t peak = 0;
+    for (std::size_t b = 0; b < s.stats.counts.size(); ++b)
+      if (s.stats.counts[b] > s.stats.counts[peak]) peak = b;
+    std::printf("%-10.5g %-12s %8ld %8.4f %8.4f  %g-%g\n", s.time, s.region.c_str(), s.stats.total, s.stats.a11,
+                s.stats.a12, peak * s.stats.binDegrees, (peak + 1) * s.stats.binDegrees);
+  }
+}
+
+struct Child {
+  pid_t pid;
+  long seed;
+};
+
+}  // namespace
+
+int mergeRunDirectories(const std::vector<std::string>& dirs, const std::string& outputCsv) {
+  std::vector<std::vector<RegionSample>> runs;
+  for (const std::string& dir : dirs) {
+    const std::filesystem::path csv = std::filesystem::path(dir) / "orientation.csv";
+    std::vector<RegionSample> samples;
+    std::string problem;
+    if (!std::filesystem::exists(csv)) {
+      std::fprintf(stderr, "fibermps: %s: no orientation.csv (the run failed, or its scene has no analysis.regions)\n",
+                   dir.c_str());
+      continue;
+    }
+    if (!parseRegionSamplesCsv(readText(csv), samples, problem)) {
+      std::fprintf(stderr, "fibermps: %s: %s\n", csv.c_str(), problem.c_str());
+      continue;
+    }
+    runs.push_back(samples);
+  }
+  if (runs.empty()) {
+    std::fprintf(stderr, "fibermps: no orientation statistics to merge\n");
+    return 1;
+  }
+  const std::vector<RegionSample> merged = mergeRuns(runs);
+  if (!writeFileAtomically(outputCsv, regionSamplesCsv(merged))) {
+    std::fprintf(stderr, "fibermps: cannot write %s\n", outputCsv.c_str());
+    return 1;
+  }
+  std::printf("merged %zu of %zu runs into %s\n", runs.size(), dirs.size(), outputCsv.c_str());
+  printTable(merged);
+  return runs.size() == dirs.size() ? 0 : 1;
+}
+
+int runEnsemble(const EnsembleOptions& options) {
+  LoadedScene loaded = loadSceneFile(options.scenePath, options.overrides);
+  if (!loaded.ok()) {
+    for (const SceneError& e : loaded.errors) std::fprintf(stderr, "%s: %s\n", options.scenePath.c_str(), e.line().c_str());
+    std::fprintf(stderr, "fibermps: %zu problem%s in the scene; nothing was run or written\n", loaded.errors.size(),
+                 loaded.errors.size() == 1 ? "" : "s");
+    return 2;
+  }
+  const std::filesystem::path dir = options.outputDir.empty()
+                                        ? std::filesystem::path("out") / (loaded.scene.name + "_ensemble")
+                                        : std::filesystem::path(options.outputDir);
+  std::filesystem::create_directories(dir);
+  const long seed0 = options.seed0 >= 0 ? options.seed0 : static_cast<long>(loaded.scene.seed);
+  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+
+  std::vector<std::string> runDirs;
+  std::map<long, int> exitCodes;
+  std::vector<Child> running;
+  const auto reapOne = [&]() {
+    int status = 0;
+    const pid_t pid = ::wait(&status);
+    for (std::size_t k = 0; k < running.size(); ++k)
+      if (running[k].pid == pid) {
+        exitCodes[running[k].seed] = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+        running.erase(running.begin() + static_cast<long>(k));
+        return;
+      }
+  };
+  std::printf("ensemble: %d runs of %s, seeds %ld-%ld, %d at a time, into %s\n", options.runs,
+              options.scenePath.c_str(), seed0, seed0 + options.runs - 1, jobs, dir.c_str());
+  for (int r = 0; r < options.runs; ++r) {
+    const long seed = seed0 + r;
+    const std::filesystem::path runDir = dir / ("seed_" + std::to_string(seed));
+    runDirs.push_back(runDir.string());
+    std::vector<std::string> args = {self, "run", options.scenePath, "--quiet", "--out", runDir.string(),
+                                     "--set", "seed=" + std::to_string(seed)};
+    for (const std::string& o : options.overrides) {
+      args.push_back("--set");
+      args.push_back(o);
+    }
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    const std::string log = (dir / ("seed_" + std::to_string(seed) + ".log")).string();
+    posix_spawn_file_actions_t files;
+    posix_spawn_file_actions_init(&files);
+    posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+    while (static_cast<int>(running.size()) >= jobs) reapOne();
+    pid_t pid = 0;
+    const int error = posix_spawn(&pid, self.c_str(), &files, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&files);
+    if (error != 0) {
+      exitCodes[seed] = 127;
+      continue;
+    }
+    running.push_back({pid, seed});
+  }
+  while (!running.empty()) reapOne();
+
+  int failed = 0;
+  for (const auto& [seed, code] : exitCodes) {
+    if (code == 0) continue;
+    ++failed;
+    std::fprintf(stderr, "fibermps: seed %ld failed (exit %d): %s\n", seed, code,
+                 lastLine(dir / ("seed_" + std::to_string(seed) + ".log")).c_str());
+  }
+  std::printf("ensemble: %d of %d runs succeeded\n", options.runs - failed, options.runs);
+  if (loaded.scene.orientation.regions.empty()) return failed ? 1 : 0;
+  std::vector<std::string> good;
+  for (int r = 0; r < options.runs; ++r)
+    if (exitCodes[seed0 + r] == 0) good.push_back(runDirs[r]);
+  if (good.empty()) return 1;
+  const int merge = mergeRunDirectories(good, (dir / "orientation.csv").string());
+  return failed || merge ? 1 : 0;
+}
+
+}  // namespace fibermps

@@ -1,0 +1,110 @@
+// Seed ensembles through the command line: `fibermps ensemble` runs the seeds into their
+// own folders and merges their orientation statistics (counts summed); the same seed
+// gives the same statistics twice; `fibermps merge` names a run without statistics and
+// still merges the others.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "analysis/RegionOrientation.h"
+
+namespace fibermps {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The 5 x 5 mm cavity of FillTest with fibers entering at 20 %, at random angles.
+const char* kCavity = R"({
+  "name": "ensemble_cavity",
+  "particles": { "spacing": 0.25e-3 },
+  "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
+  "fibers": { "particles_per_fiber": 4, "inflow": { "volume_fraction": 0.2, "orientation": "random" } },
+  "geometry": {
+    "walls": [ { "polyline": [[0, -2e-3], [0, 5e-3], [5e-3, 5e-3], [5e-3, -2e-3]], "layers": 3, "side": "left" } ],
+    "fluid_blocks": [ { "box": [[0, 0], [5e-3, 2e-3]], "velocity": [0, 0.5] } ]
+  },
+  "inflow": { "piston": { "box": [[0, -0.75e-3], [5e-3, 0]] }, "direction": [0, 1], "speed": 0.5 },
+  "time": { "end": 0.02, "stop_when_full": true },
+  "pressure": { "pnd_relaxation": 0.01 },
+  "stability": { "max_pnd_ratio": 3 },
+  "output": { "every": 0.002 },
+  "analysis": { "regions": [ { "name": "lower", "box": [[0, 0], [5e-3, 2.5e-3]] },
+                             { "name": "upper", "box": [[0, 2.5e-3], [5e-3, 5e-3]] } ] }
+})";
+
+int run(const std::string& args, const fs::path& log) {
+  const std::string command = std::string(FIBERMPS_BINARY) + " " + args + " >" + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+std::vector<RegionSample> samples(const fs::path& csv) {
+  std::vector<RegionSample> s;
+  std::string problem;
+  EXPECT_TRUE(parseRegionSamplesCsv(read(csv), s, problem)) << csv << ": " << problem;
+  return s;
+}
+
+struct Ensemble : ::testing::Test {
+  fs::path dir = fs::temp_directory_path() / ("fibermps_ensemble_" + std::to_string(::getpid()));
+  fs::path scene = dir / "cavity.json";
+  void SetUp() override {
+    fs::create_directories(dir);
+    std::ofstream(scene) << kCavity;
+  }
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+}  // namespace
+
+TEST_F(Ensemble, MergesTheSeedsCountsAndRepeatsASeed) {
+  const fs::path out = dir / "ens";
+  ASSERT_EQ(run("ensemble " + scene.string() + " --runs 3 --jobs 2 --seed0 5 --out " + out.string(), dir / "log"), 0)
+      << read(dir / "log");
+  const std::vector<RegionSample> merged = samples(out / "orientation.csv");
+  ASSERT_EQ(merged.size(), 2u);
+  long total[2] = {0, 0};
+  std::vector<long> bins[2];
+  for (int seed = 5; seed <= 7; ++seed) {
+    const std::vector<RegionSample> one = samples(out / ("seed_" + std::to_string(seed)) / "orientation.csv");
+    ASSERT_EQ(one.size(), 2u);
+    for (int r = 0; r < 2; ++r) {
+      total[r] += one[r].stats.total;
+      bins[r].resize(one[r].stats.counts.size(), 0);
+      for (std::size_t b = 0; b < bins[r].size(); ++b) bins[r][b] += one[r].stats.counts[b];
+    }
+  }
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_EQ(merged[r].stats.total, total[r]) << merged[r].region;
+    EXPECT_EQ(merged[r].stats.counts, bins[r]) << merged[r].region;
+  }
+  EXPECT_GT(total[0] + total[1], 10);
+  std::printf("ensemble of 3: %ld fibers below, %ld above\n", total[0], total[1]);
+  // Determinism: seed 6 again, alone.
+  ASSERT_EQ(run("run " + scene.string() + " --quiet --set seed=6 --out " + (dir / "again").string(), dir / "log2"), 0);
+  EXPECT_EQ(read(dir / "again" / "orientation.csv"), read(out / "seed_6" / "orientation.csv"));
+}
+
+TEST_F(Ensemble, MergeNamesARunWithoutStatisticsAndMergesTheRest) {
+  const fs::path out = dir / "ens";
+  ASSERT_EQ(run("ensemble " + scene.string() + " --runs 2 --out " + out.string(), dir / "log"), 0) << read(dir / "log");
+  fs::create_directories(dir / "failed_run");
+  const int code = run("merge " + (out / "seed_1").string() + " " + (out / "seed_2").string() + " " +
+                           (dir / "failed_run").string() + " --out " + (dir / "merged.csv").string(),
+                       dir / "log3");
+  EXPECT_EQ(code, 1);
+  const std::string log = read(dir / "log3");
+  EXPECT_NE(log.find("failed_run: no orientation.csv"), std::string::npos) << log;
+  EXPECT_NE(log.find("merged 2 of 3 runs"), std::string::npos) << log;
+  EXPECT_EQ(read(dir / "merged.csv"), read(out / "orientation.csv"));
+}
+
+}  // namespace fibermps
