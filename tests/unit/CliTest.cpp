@@ -6,20 +6,14 @@
 #include <fstream>
 #include <sys/wait.h>
 
+#include "support/Cli.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-int run(const std::string& args, const fs::path& log) {
-  const std::string command = std::string(FIBERMPS_BINARY) + " " + args + " >" + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+int run(const std::string& args, const fs::path& log) { return fibermps::testing::runCli(args, log); }
+std::string read(const fs::path& p) { return fibermps::testing::readFile(p); }
 
 struct Cli : ::testing::Test {
   fs::path dir = fs::temp_directory_path() / ("fibermps_cli_" + std::to_string(::getpid()));

@@ -4,47 +4,33 @@
 // still merges the others.
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 #include "analysis/RegionOrientation.h"
+#include "support/CavityScene.h"
+#include "support/Cli.h"
 
 namespace fibermps {
 namespace {
 
 namespace fs = std::filesystem;
 
-// The 5 x 5 mm cavity of FillTest with fibers entering at 20 %, at random angles.
-const char* kCavity = R"({
-  "name": "ensemble_cavity",
-  "particles": { "spacing": 0.25e-3 },
-  "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
-  "fibers": { "particles_per_fiber": 4, "inflow": { "volume_fraction": 0.2, "orientation": "random" } },
-  "geometry": {
-    "walls": [ { "polyline": [[0, -2e-3], [0, 5e-3], [5e-3, 5e-3], [5e-3, -2e-3]], "layers": 3, "side": "left" } ],
-    "fluid_blocks": [ { "box": [[0, 0], [5e-3, 2e-3]], "velocity": [0, 0.5] } ]
-  },
-  "inflow": { "piston": { "box": [[0, -0.75e-3], [5e-3, 0]] }, "direction": [0, 1], "speed": 0.5 },
-  "time": { "end": 0.02, "stop_when_full": true },
-  "pressure": { "pnd_relaxation": 0.01 },
-  "stability": { "max_pnd_ratio": 3 },
-  "output": { "every": 0.002 },
-  "analysis": { "regions": [ { "name": "lower", "box": [[0, 0], [5e-3, 2.5e-3]] },
-                             { "name": "upper", "box": [[0, 2.5e-3], [5e-3, 5e-3]] } ] }
-})";
-
-int run(const std::string& args, const fs::path& log) {
-  const std::string command = std::string(FIBERMPS_BINARY) + " " + args + " >" + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+// The cavity of FillTest with fibers entering at 20 %, at random angles.
+std::string cavityWithFibers() {
+  nlohmann::json j = testing::cavityScene();
+  j["name"] = "ensemble_cavity";
+  j["fibers"] = {{"particles_per_fiber", 4}, {"inflow", {{"volume_fraction", 0.2}, {"orientation", "random"}}}};
+  j["output"]["every"] = 0.002;
+  j["analysis"] = nlohmann::json::parse(R"({ "regions": [ { "name": "lower", "box": [[0, 0], [5e-3, 2.5e-3]] },
+                                                           { "name": "upper", "box": [[0, 2.5e-3], [5e-3, 5e-3]] } ] })");
+  return j.dump();
 }
 
-std::string read(const fs::path& p) {
-  std::ifstream in(p);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
+int run(const std::string& args, const fs::path& log) { return testing::runCli(args, log); }
+std::string read(const fs::path& p) { return testing::readFile(p); }
 
 std::vector<RegionSample> samples(const fs::path& csv) {
   std::vector<RegionSample> s;
@@ -58,7 +44,7 @@ struct Ensemble : ::testing::Test {
   fs::path scene = dir / "cavity.json";
   void SetUp() override {
     fs::create_directories(dir);
-    std::ofstream(scene) << kCavity;
+    std::ofstream(scene) << cavityWithFibers();
   }
   void TearDown() override { fs::remove_all(dir); }
 };
