@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "analysis/OrientationPlot.h"
 #include "analysis/RegionOrientation.h"
 #include "io/AtomicFile.h"
 #include "scene/SceneLoader.h"
@@ -78,11 +79,14 @@ int mergeRunDirectories(const std::vector<std::string>& dirs, const std::string&
     return 1;
   }
   const std::vector<RegionSample> merged = mergeRuns(runs);
-  if (!writeFileAtomically(outputCsv, regionSamplesCsv(merged))) {
-    std::fprintf(stderr, "fibermps: cannot write %s\n", outputCsv.c_str());
+  const std::string svg = std::filesystem::path(outputCsv).replace_extension(".svg").string();
+  const std::string title = "merged orientation statistics of " + std::to_string(runs.size()) + " runs";
+  if (!writeFileAtomically(outputCsv, regionSamplesCsv(merged)) ||
+      !writeFileAtomically(svg, orientationHistogramsSvg(merged, title))) {
+    std::fprintf(stderr, "fibermps: cannot write %s or %s\n", outputCsv.c_str(), svg.c_str());
     return 1;
   }
-  std::printf("merged %zu of %zu runs into %s\n", runs.size(), dirs.size(), outputCsv.c_str());
+  std::printf("merged %zu of %zu runs into %s and %s\n", runs.size(), dirs.size(), outputCsv.c_str(), svg.c_str());
   printTable(merged);
   return runs.size() == dirs.size() ? 0 : 1;
 }

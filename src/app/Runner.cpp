@@ -14,6 +14,7 @@
 #include "core/Kernel.h"
 #include "analysis/FillMonitor.h"
 #include "analysis/LineProbe.h"
+#include "analysis/OrientationPlot.h"
 #include "analysis/RegionOrientation.h"
 #include "io/AtomicFile.h"
 #include "io/FiberFrameWriter.h"
@@ -155,7 +156,9 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     }
     if (!scene.orientation.regions.empty()) {
       const std::string path = (dir / "orientation.csv").string();
-      if (!writeFileAtomically(path, regionSamplesCsv(orientationSamples))) {
+      const std::string title = scene.name + ", seed " + std::to_string(scene.seed);
+      if (!writeFileAtomically(path, regionSamplesCsv(orientationSamples)) ||
+          !writeFileAtomically((dir / "orientation.svg").string(), orientationHistogramsSvg(orientationSamples, title))) {
         if (code == 0) code = 1;
         summary.message += "; cannot write " + path;
       }

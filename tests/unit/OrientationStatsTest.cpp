@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analysis/OrientationPlot.h"
 #include "analysis/OrientationStats.h"
 #include "analysis/RegionOrientation.h"
 
@@ -78,6 +79,21 @@ TEST(RegionOrientation, FibersCountWhereTheirCentresAreAndTheCsvHasOneRowPerRegi
             "bin_60_70,bin_70_80,bin_80_90,bin_90_100,bin_100_110,bin_110_120,bin_120_130,bin_130_140,"
             "bin_140_150,bin_150_160,bin_160_170,bin_170_180");
   EXPECT_NE(csv.find("\n0.25,core,1,0.000000,0.000000,1.000000,"), std::string::npos) << csv;
+}
+
+// One chart per region (its latest sample), one bar per bin, on one page.
+TEST(OrientationPlot, OneChartPerRegionWithABarPerBin) {
+  RegionSample early{0.1, "A", orientationStats({0.0})}, late{0.2, "A", orientationStats({0.0, 0.1, M_PI / 2})},
+      other{0.2, "B", orientationStats({M_PI / 4})};
+  const std::string svg = orientationHistogramsSvg({early, other, late}, "test");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_NE(svg.find(">A</text>"), std::string::npos);
+  EXPECT_NE(svg.find(">B</text>"), std::string::npos);
+  EXPECT_NE(svg.find("t = 0.2 s, 3 fibers"), std::string::npos) << "A shows its latest sample";
+  EXPECT_EQ(svg.find("t = 0.1 s"), std::string::npos);
+  std::size_t bars = 0;
+  for (std::size_t at = svg.find("fill=\"#4472c4\""); at != std::string::npos; at = svg.find("fill=\"#4472c4\"", at + 1)) ++bars;
+  EXPECT_EQ(bars, 36u);
 }
 
 }  // namespace fibermps

@@ -91,6 +91,12 @@ TEST_F(Ensemble, MergeNamesARunWithoutStatisticsAndMergesTheRest) {
   EXPECT_NE(log.find("failed_run: no orientation.csv"), std::string::npos) << log;
   EXPECT_NE(log.find("merged 2 of 3 runs"), std::string::npos) << log;
   EXPECT_EQ(read(dir / "merged.csv"), read(out / "orientation.csv"));
+  // Each run and each merge draws its histograms beside its CSV.
+  for (const fs::path& svg : {out / "seed_1" / "orientation.svg", out / "orientation.svg", dir / "merged.svg"}) {
+    const std::string text = read(svg);
+    EXPECT_NE(text.find(">lower</text>"), std::string::npos) << svg;
+    EXPECT_NE(text.find(">upper</text>"), std::string::npos) << svg;
+  }
 }
 
 }  // namespace fibermps
