@@ -27,8 +27,9 @@ double InflowFibers::angleOfNext() {
 int InflowFibers::onColumn(ParticleSet& particles, const std::vector<int>& column) {
   if (column.empty()) return 0;
   credit_ = std::min(credit_ + spec_.volumeFraction * column.size() / count_, kMaxCredit);
+  if (credit_ < 1.0) return 0;
   const double l0 = fibers_.spacing;
-  std::vector<Fiber> made;
+  std::vector<Fiber> made, others = fibers_.fibers;  // others: every fiber a new one must clear
   std::uniform_int_distribution<std::size_t> pick(0, column.size() - 1);
   while (credit_ >= 1.0) {
     bool placed = false;
@@ -42,10 +43,9 @@ int InflowFibers::onColumn(ParticleSet& particles, const std::vector<int>& colum
       const double reach = 0.5 * (count_ - 1) * l0 * std::abs(axis.dot(direction_));
       f.centre = particles.position[column[pick(random_)]] + reach * direction_;
       f.velocity = speed_ * direction_;
-      std::vector<Fiber> others = fibers_.fibers;
-      others.insert(others.end(), made.begin(), made.end());
       if (!fiberPlacementProblem(particles, domain_, fibers_, others, f).empty()) continue;
       made.push_back(f);
+      others.push_back(f);
       placed = true;
     }
     if (!placed) break;  // no room in this column: the credit waits for the next
