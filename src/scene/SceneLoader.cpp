@@ -132,6 +132,14 @@ void readPeriodic(JsonNode& geometry, double l0, GeometrySpec& spec) {
   periodic.rejectUnknownKeys();
 }
 
+// A "name" that can name a file or a CSV cell: letters, digits, '_', '-' or '.'.
+std::string readName(JsonNode& node, const std::string& note = "") {
+  const std::string name = node.text("name");
+  if (!name.empty() && !std::regex_match(name, std::regex("[A-Za-z0-9_.-]+")))
+    node.error("name", "found \"" + name + "\", expected letters, digits, '_', '-' or '.'" + note);
+  return name;
+}
+
 void readFibers(JsonNode& top, FiberSpec& spec) {
   std::optional<JsonNode> section = top.optionalObject("fibers");
   if (!section) return;
@@ -178,10 +186,7 @@ Scene readScene(const json& root, SceneErrors& errors) {
   json resolved = json::object();
   JsonNode top(&root, "", &resolved, &errors);
 
-  scene.name = top.text("name");
-  if (!scene.name.empty() && !std::regex_match(scene.name, std::regex("[A-Za-z0-9_.-]+")))
-    top.error("name", "found \"" + scene.name + "\", expected letters, digits, '_', '-' or '.' "
-                      "(it names the output folder)");
+  scene.name = readName(top, " (it names the output folder)");
   scene.seed = static_cast<unsigned>(top.integer("seed", 1, 0, 4294967295L));
 
   JsonNode particles = top.object("particles");
@@ -275,9 +280,7 @@ Scene readScene(const json& root, SceneErrors& errors) {
   JsonNode analysis = top.object("analysis");
   for (JsonNode& probe : analysis.objects("probes", false)) {
     LineProbeSpec spec;
-    spec.name = probe.text("name");
-    if (!spec.name.empty() && !std::regex_match(spec.name, std::regex("[A-Za-z0-9_.-]+")))
-      probe.error("name", "found \"" + spec.name + "\", expected letters, digits, '_', '-' or '.'");
+    spec.name = readName(probe);
     for (const LineProbeSpec& other : scene.probes)
       if (other.name == spec.name) probe.error("name", "\"" + spec.name + "\" is used by another probe");
     const std::vector<Vec2> line = probe.points("line", 2);
@@ -301,9 +304,7 @@ Scene readScene(const json& root, SceneErrors& errors) {
     scene.probes.push_back(spec);
   }
   for (JsonNode& region : analysis.objects("regions", false)) {
-    const std::string name = region.text("name");
-    if (!name.empty() && !std::regex_match(name, std::regex("[A-Za-z0-9_.-]+")))
-      region.error("name", "found \"" + name + "\", expected letters, digits, '_', '-' or '.'");
+    const std::string name = readName(region);
     Vec2 lo, hi;
     if (region.box("box", lo, hi)) {
       // Rectangles of the same name make one region (a skin above and below the core).
