@@ -155,12 +155,12 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       }
     }
     if (!scene.orientation.regions.empty()) {
-      const std::string path = (dir / "orientation.csv").string();
+      const std::string csvPath = (dir / "orientation.csv").string(), svgPath = (dir / "orientation.svg").string();
       const std::string title = scene.name + ", seed " + std::to_string(scene.seed);
-      if (!writeFileAtomically(path, regionSamplesCsv(orientationSamples)) ||
-          !writeFileAtomically((dir / "orientation.svg").string(), orientationHistogramsSvg(orientationSamples, title))) {
+      if (!writeFileAtomically(csvPath, regionSamplesCsv(orientationSamples)) ||
+          !writeFileAtomically(svgPath, orientationHistogramsSvg(orientationSamples, title))) {
         if (code == 0) code = 1;
-        summary.message += "; cannot write " + path;
+        summary.message += "; cannot write " + csvPath + " or " + svgPath;
       }
     }
     if (jeffery) {

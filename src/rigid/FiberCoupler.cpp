@@ -15,8 +15,9 @@ FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls,
   // Bullet finds one contact point per capsule pair and step: fibers side by side, pushed
   // together by the fluid every step, scissored into each other by 20 % of a diameter.
   // Substeps find the contact again as the fibers turn (dense pack, one seed: 0.72 -> 0.97
-  // with four); eight keep 20 packings (seeds 1-20) at >= 0.938 diameters, four let seven
-  // of them reach 0.83-0.94 and sixteen are no better (0.922).
+  // with four). Chosen while periodic images were still broken: eight kept seeds 1-20 at
+  // >= 0.938 diameters, four let seven reach 0.83-0.94, sixteen were no better (0.922).
+  // With the images fixed, eight give seeds 1-40 >= 0.978 (scenes/README.md).
   world_->setSubsteps(kSubsteps);
   for (int a = 0; a < 2; ++a) imagesPerFiber_ += domain.periodic[a] ? 1 : 0;
   addBodies();
