@@ -191,6 +191,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
         stats.pressureSolves ? double(stats.pressureIterationsTotal) / stats.pressureSolves : 0.0;
     summary.solverIterationsMax = stats.pressureIterationsMax;
     summary.maxPndDeviation = stats.maxPndDeviation;
+    summary.correctionsLimited = stats.correctionsLimited;
     summary.explicitViscositySteps = stats.explicitViscositySteps;
     summary.implicitViscositySteps = stats.implicitViscositySteps;
     summary.viscosityIterationsMean =
@@ -210,13 +211,18 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     std::unique_ptr<FiberFrameWriter> fiberFrames;
     if (simulation.rigid()) fiberFrames = std::make_unique<FiberFrameWriter>(dir.string());
     double lastFrameTime = -1.0;
-    const auto writeFrame = [&](double time) {
+    const auto writeFrameOf = [&](const ParticleSet& state, const FiberSet& fibers, double time) {
       lastFrameTime = time;
       ScopedStageTimer t(solver.timers(), "output");
-      frames.write(particles, time);
-      if (fiberFrames) fiberFrames->write(simulation.fibers(), time);
+      frames.write(state, time);
+      if (fiberFrames) fiberFrames->write(fibers, time);
       summary.framesWritten = frames.framesWritten();
     };
+    const auto writeFrame = [&](double time) { writeFrameOf(particles, simulation.fibers(), time); };
+    // The state at the start of the current step: when the step fails it becomes the last
+    // frame, so the diagnosis can be read off the particles as they were just before.
+    ParticleSet beforeStep;
+    FiberSet fibersBeforeStep;
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
 
@@ -251,12 +257,16 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
                                       std::to_string(scene.solver.time.dtMin) + " s at t = " +
                                       std::to_string(time) + " s", 3);
       }
+      beforeStep = particles;
+      if (fiberFrames) fibersBeforeStep = simulation.fibers();
       const StepOutcome outcome = simulation.step(dt);
       if (!outcome.ok) {
         progress.finish();
         summary.simulatedTime = time;
+        if (lastFrameTime < time) writeFrameOf(beforeStep, fibersBeforeStep, time);
         return finish("unstable", outcome.message + " (t = " + std::to_string(time + dt) +
-                                      " s; the last good frame is on disk)", 3);
+                                      " s; the last frame, t = " + std::to_string(time) +
+                                      " s, is the state before this step)", 3);
       }
       time += dt;
       if (std::abs(time - nextEvent) <= eps) time = nextEvent;

@@ -28,6 +28,7 @@ struct RunSummary {
   double solverIterationsMean = 0.0;
   long solverIterationsMax = 0;
   double maxPndDeviation = 0.0;  // max |n - n0| / n0 over interior movable particles
+  long correctionsLimited = 0;   // pressure corrections cut to pressure.max_correction
   double peakMemoryMiB = 0.0;
   long framesWritten = 0;
   // Fibers (only present when the scene has them).

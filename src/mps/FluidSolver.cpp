@@ -122,8 +122,9 @@ StepOutcome FluidSolver::step(double dt) {
   if (findsFreeSurface_) {
     ScopedStageTimer t(timers_, "free surface");
     stats_.lastSurfaceCount =
-        detectFreeSurface(particles_, neighbourCount_, kernel_, settings_.pressure.freeSurfaceBeta,
-                          settings_.pressure.surfaceNeighbourRatio);
+        detectFreeSurface(particles_, nb, neighbourCount_,
+                          {settings_.pressure.freeSurfaceBeta, settings_.pressure.surfaceNeighbourRatio,
+                           settings_.pressure.surfaceAsymmetry, settings_.pressure.surfaceBetaDepleted});
   }
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (isMovable(particles_.kind[i]) && !particles_.freeSurface[i])
@@ -149,7 +150,7 @@ StepOutcome FluidSolver::step(double dt) {
   }
   {
     ScopedStageTimer t(timers_, "correction");
-    correctWithPressureGradient(particles_, nb, settings_, dt, scratch_);
+    stats_.correctionsLimited += correctWithPressureGradient(particles_, nb, settings_, dt, scratch_);
     applyCollisionGuard(particles_, nb, settings_, dt, scratch_);
     if (withStokes) {  // the pressure of the fluid is P + Q; the next Q starts from it
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);

@@ -30,6 +30,7 @@ struct FluidStats {
   long implicitViscositySteps = 0;
   long viscosityIterationsTotal = 0;
   long fluidMovedOutOfFibers = 0;  // particle moves by the fiber clearance
+  long correctionsLimited = 0;     // pressure corrections cut to pressure.max_correction
 };
 
 struct StepOutcome {

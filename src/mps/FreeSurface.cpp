@@ -2,18 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fibermps {
 
-int detectFreeSurface(ParticleSet& particles, const std::vector<int>& neighbourCount,
-                      const Kernel& kernel, double beta, double neighbourRatio) {
+namespace {
+
+// Distance from particle i to the weighted centre of its neighbours, in l0.
+double neighbourAsymmetry(const Neighbourhood& nb, int i) {
+  Vec2 moment = Vec2::Zero();
+  double weight = 0.0;
+  forEachNeighbour(nb, i, AllNeighbours{}, [&](int, const Vec2& r, double, double w) {
+    moment += w * r;
+    weight += w;
+  });
+  if (weight == 0.0) return std::numeric_limits<double>::infinity();
+  return moment.norm() / (weight * nb.kernel.l0);
+}
+
+}  // namespace
+
+int detectFreeSurface(ParticleSet& particles, const Neighbourhood& nb,
+                      const std::vector<int>& neighbourCount, const SurfaceCriteria& criteria) {
   const int n = static_cast<int>(particles.size());
-  const double pndLimit = beta * kernel.n0;
-  const double countLimit = neighbourRatio * kernel.neighbours0;
+  const double pndLimit = criteria.beta * nb.kernel.n0;
+  const double countLimit = criteria.neighbourRatio * nb.kernel.neighbours0;
+  const double depletedLimit = criteria.betaDepleted * nb.kernel.n0;
   int surface = 0;
   for (int i = 0; i < n; ++i) {
-    const bool onSurface = particles.kind[i] != ParticleKind::DummyWall &&
-                           particles.pnd[i] < pndLimit && neighbourCount[i] < countLimit;
+    bool onSurface = particles.kind[i] != ParticleKind::DummyWall && particles.pnd[i] < pndLimit &&
+                     neighbourCount[i] < countLimit;
+    if (onSurface && criteria.asymmetry > 0.0 && particles.pnd[i] >= depletedLimit) onSurface = neighbourAsymmetry(nb, i) > criteria.asymmetry;
     particles.freeSurface[i] = onSurface ? 1 : 0;
     surface += onSurface;
   }

@@ -1,7 +1,13 @@
 #pragma once
 // Free-surface detection (paper 3.1): a particle is on the surface when its number
-// density is below beta n0 and, as a guard against interior particles that only
-// momentarily lack density, it also has fewer than ratio * N0 neighbours.
+// density is below beta n0 and, as guards against interior particles that only
+// momentarily lack density, it also has fewer than ratio * N0 neighbours and its
+// neighbours lie to one side: |sum w_ij r_ij| / sum w_ij above asymmetry * l0 (the
+// neighbour-centre criterion of Khayyer et al. 2009 and Tsukamoto et al. 2016; on a
+// square lattice with re = 2.1 l0 it is 0.49 l0 on a flat surface, 0.015 l0 one row in),
+// unless its density is below betaDepleted n0. Without the asymmetry test resin beside a
+// wall or in a fast bend (n = 0.8-0.95 n0, 9-10 neighbours, neighbours all around) was
+// pinned at P = 0 inside resin at MPa and thrown across the channel.
 #include <vector>
 
 #include "core/Domain.h"
@@ -11,10 +17,18 @@
 
 namespace fibermps {
 
+struct SurfaceCriteria {
+  double beta = 0.97;
+  double neighbourRatio = 0.85;
+  double asymmetry = 0.0;      // in l0 (0.2 is Khayyer et al.'s value); 0 leaves the test out
+  double betaDepleted = 0.8;   // below this x n0 a candidate is on the surface however
+                               // its neighbours lie (Khayyer et al. 2009's lower bound)
+};
+
 // Marks particles.freeSurface; dummy walls are never on the surface.
 // Returns the number of surface particles.
-int detectFreeSurface(ParticleSet& particles, const std::vector<int>& neighbourCount,
-                      const Kernel& kernel, double beta, double neighbourRatio);
+int detectFreeSurface(ParticleSet& particles, const Neighbourhood& nb,
+                      const std::vector<int>& neighbourCount, const SurfaceCriteria& criteria);
 
 // Whether the fluid fills its container: no empty cell (of `cell` metres, about 2 l0,
 // so voids some 3 cells across are found) borders a cell holding a movable particle, with the walls' outside and the periodic

@@ -19,14 +19,22 @@ void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
   }
 }
 
-void correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
-                                 const SolverSettings& settings, double dt, std::vector<Vec2>& acceleration) {
+int correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
+                                const SolverSettings& settings, double dt, std::vector<Vec2>& acceleration) {
   pressureAcceleration(particles, nb, settings, acceleration);
+  const double limit = settings.pressure.maxCorrection * nb.kernel.l0;
+  int limited = 0;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (!isMovable(particles.kind[i])) continue;
+    const double shift = dt * dt * acceleration[i].norm();
+    if (limit > 0.0 && shift > limit) {
+      acceleration[i] *= limit / shift;
+      ++limited;
+    }
     particles.velocity[i] += dt * acceleration[i];
     particles.position[i] += dt * dt * acceleration[i];
   }
+  return limited;
 }
 
 }  // namespace fibermps

@@ -15,7 +15,8 @@ namespace fibermps {
 void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
                           const SolverSettings& settings, std::vector<Vec2>& out);
 
-void correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
-                                 const SolverSettings& settings, double dt, std::vector<Vec2>& scratch);
+// Returns the number of particles whose correction was cut to pressure.maxCorrection.
+int correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
+                                const SolverSettings& settings, double dt, std::vector<Vec2>& scratch);
 
 }  // namespace fibermps

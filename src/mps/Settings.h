@@ -29,10 +29,17 @@ struct PressureSettings {
   int maxIterations = 2000;
   double freeSurfaceBeta = 0.97;    // surface if n < beta n0 ...
   double surfaceNeighbourRatio = 0.85;  // ... and fewer than this times N0 neighbours
+  double surfaceAsymmetry = 0.0;    // ... and (when > 0) its neighbours' centre this many l0 away,
+  double surfaceBetaDepleted = 0.8; // unless n < this x n0 (too depleted to carry pressure)
   double compressibility = 1e-9;    // 1/Pa, Tanaka & Masunaga (2010)
   PressureSource source = PressureSource::Mixed;
   double pndRelaxation = 0.05;      // gamma: weight of the number-density term
   bool clampNegative = true;
+  // A pressure correction never moves a particle further than this many l0 in one step (0:
+  // no limit). The time step keeps the flow's own displacement below courant * l0; a larger
+  // correction is a Poisson solution gone local (a depleted particle beside resin at MPa),
+  // and applying it throws the particle through its neighbours or into a wall.
+  double maxCorrection = 0.2;
 };
 
 struct CollisionSettings {

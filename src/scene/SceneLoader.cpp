@@ -254,6 +254,9 @@ Scene readScene(const json& root, SceneErrors& errors) {
   p.maxIterations = static_cast<int>(pressure.integer("max_iterations", 2000, 1, 1000000));
   p.freeSurfaceBeta = pressure.number("free_surface_beta", 0.97, Range::open(0.0, 1.0));
   p.surfaceNeighbourRatio = pressure.number("surface_neighbour_ratio", 0.85, Range::closed(0.0, 1.0));
+  p.surfaceAsymmetry = pressure.number("surface_asymmetry", 0.0, Range::closed(0.0, 1.0));
+  p.surfaceBetaDepleted = pressure.number("surface_beta_depleted", 0.8, Range::closed(0.0, 1.0));
+  p.maxCorrection = pressure.number("max_correction", 0.2, Range::closed(0.0, 10.0));
   p.compressibility = pressure.number("compressibility", 1e-9, Range::nonNegative());
   p.source = pressure.choice("source", "mixed", {"mixed", "pnd"}) == "pnd"
                  ? PressureSource::NumberDensity

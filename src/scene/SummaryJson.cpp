@@ -29,6 +29,7 @@ std::string summaryToJson(const RunSummary& s) {
   j["viscosity_iterations_mean"] = s.viscosityIterationsMean;
   j["pressure_solver"] = s.pressureSolver;
   j["pressure_iterations"] = {{"mean", s.solverIterationsMean}, {"max", s.solverIterationsMax}};
+  j["pressure_corrections_limited"] = s.correctionsLimited;
   j["max_pnd_deviation"] = s.maxPndDeviation;
   j["frames_written"] = s.framesWritten;
   if (s.fillWatched) {

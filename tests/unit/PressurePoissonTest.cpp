@@ -1,4 +1,5 @@
-// The pressure matrix is symmetric positive definite, and CG and CHOLMOD agree on it.
+// The pressure matrix is symmetric positive definite, CG and CHOLMOD agree on it, and the
+// correction respects its per-step limit.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -7,6 +8,7 @@
 
 #include "core/CellGrid.h"
 #include "mps/FreeSurface.h"
+#include "mps/PressureCorrection.h"
 #include "mps/PressurePoisson.h"
 
 namespace fibermps {
@@ -33,8 +35,9 @@ struct Tank {
     grid.build(particles.position, domain, kernel.re);
     grid.findNeighbours(particles.position, domain, kernel.re, list);
     std::vector<int> count;
-    numberDensity({particles.position, list, kernel, domain}, particles.pnd, count);
-    detectFreeSurface(particles, count, kernel, 0.97, 0.85);
+    const Neighbourhood nb{particles.position, list, kernel, domain};
+    numberDensity(nb, particles.pnd, count);
+    detectFreeSurface(particles, nb, count, SurfaceCriteria{});
   }
 };
 
@@ -82,6 +85,40 @@ TEST(PressurePoisson, CompressibilityKeepsClosedSystemDefinite) {
                          1000.0, 1e-3, system);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(system.rhs.size());
   EXPECT_TRUE(makeLinearSolver("cholmod", 0, 0)->solve(system.matrix, system.rhs, x).ok);
+}
+
+
+// A correction larger than pressure.max_correction x l0 is cut to it (and counted); the
+// rest of the field is applied as it is.
+TEST(PressureCorrection, LimitsTheShiftOfAParticleToMaxCorrection) {
+  for (const double limit : {0.0, 0.2}) {
+    Tank t;
+    for (double& p : t.particles.pressure) p = 0.0;
+    std::size_t spike = 0;  // the fluid particle nearest the block's middle
+    for (std::size_t i = 0; i < t.particles.size(); ++i)
+      if ((t.particles.position[i] - Vec2(7e-3, 5e-3)).norm() < (t.particles.position[spike] - Vec2(7e-3, 5e-3)).norm())
+        spike = i;
+    t.particles.pressure[spike] = 1e6;  // 1 MPa over l0 = 1 mm: 1e3 l0 per step at dt 1e-2
+    SolverSettings settings;
+    settings.fluid.density = 1000;
+    settings.pressure.maxCorrection = limit;
+    const std::vector<Vec2> before = t.particles.position;
+    std::vector<Vec2> scratch;
+    const double dt = 1e-2;
+    const int limited = correctWithPressureGradient(t.particles, {t.particles.position, t.list, t.kernel, t.domain},
+                                                    settings, dt, scratch);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < before.size(); ++i)
+      largest = std::max(largest, (t.particles.position[i] - before[i]).norm());
+    if (limit == 0.0) {
+      EXPECT_EQ(limited, 0);
+      EXPECT_GT(largest, 10 * t.kernel.l0);
+    } else {
+      EXPECT_GT(limited, 0);
+      EXPECT_LE(largest, limit * t.kernel.l0 * (1 + 1e-12));
+      EXPECT_GT(largest, 0.99 * limit * t.kernel.l0);
+    }
+  }
 }
 
 }  // namespace fibermps

@@ -1,9 +1,10 @@
 // The straight path of paper 4.1 (scenes/straight_path.json, l0 = 0.25 mm, 200 Pa s,
 // 0.5 m/s, implicit viscosity with 12 Stokes-pressure iterations per step). The bounds are
 // the targets: a centre velocity within 2 % of 1.5 U, a profile L2 error below 3 %
-// and dP/dx within 5 % of 12 mu U / W^2; measured now -1.04 %, 1.14 % and -3.35 % (the
-// paper: -8.7 % at the centre). The centre figure moves by about 0.5 % with the time step
-// (-0.49 %, -1.04 %, -1.54 % at Courant 0.195, 0.2, 0.205; dP/dx +0.1 %, -3.35 %, -3.25 %).
+// and dP/dx within 5 % of 12 mu U / W^2; measured now -1.11 %, 1.12 % and -0.1 % (the
+// paper: -8.7 % at the centre). Before the pressure correction was limited to 0.2 l0 per
+// step they were -1.04 %, 1.14 % and -3.35 %. The centre figure moved by about 0.5 % with
+// the time step then (-0.49 %, -1.04 %, -1.54 % at Courant 0.195, 0.2, 0.205).
 // The plain implicit step (no Stokes pressure) gives -28 %, 25 % and -80 %.
 #include <gtest/gtest.h>
 
