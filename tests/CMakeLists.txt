@@ -64,6 +64,9 @@ fibermps_test(fill_test LABEL validation TIMEOUT 300
 fibermps_test(ensemble_test LABEL validation TIMEOUT 300
   SOURCES validation/EnsembleTest.cpp LIBS fibermps_analysis)
 add_dependencies(ensemble_test fibermps)
+if(FIBERMPS_HAVE_MPI AND MPIEXEC_EXECUTABLE)  # the MPI case runs `mpirun -np 2 fibermps ensemble`
+  target_compile_definitions(ensemble_test PRIVATE FIBERMPS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 fibermps_test(jeffery_test LABEL validation TIMEOUT 900
   SOURCES validation/JefferyTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fiber_contact_test LABEL validation TIMEOUT 900

@@ -1,5 +1,6 @@
 add_library(fibermps_app_lib Runner.cpp ProgressLine.cpp Simulation.cpp Ensemble.cpp)
-target_link_libraries(fibermps_app_lib PUBLIC fibermps_scene fibermps_io fibermps_analysis fibermps_mps fibermps_rigid)
+target_link_libraries(fibermps_app_lib PUBLIC fibermps_scene fibermps_io fibermps_analysis fibermps_mps fibermps_rigid
+                      PRIVATE fibermps_cluster)
 
 add_executable(fibermps main.cpp)
 target_link_libraries(fibermps PRIVATE fibermps_app_lib)

@@ -15,6 +15,7 @@
 
 #include "analysis/OrientationPlot.h"
 #include "analysis/RegionOrientation.h"
+#include "cluster/Cluster.h"
 #include "io/AtomicFile.h"
 #include "scene/SceneLoader.h"
 
@@ -55,9 +56,10 @@ struct Child {
   long seed;
 };
 
-}  // namespace
-
-int mergeRunDirectories(const std::vector<std::string>& dirs, const std::string& outputCsv) {
+// The statistics of each run directory that has them (parsed, and as text when asked); the
+// others are named on stderr.
+std::vector<std::vector<RegionSample>> readRunStatistics(const std::vector<std::string>& dirs,
+                                                         std::vector<std::string>* texts = nullptr) {
   std::vector<std::vector<RegionSample>> runs;
   for (const std::string& dir : dirs) {
     const std::filesystem::path csv = std::filesystem::path(dir) / "orientation.csv";
@@ -68,32 +70,55 @@ int mergeRunDirectories(const std::vector<std::string>& dirs, const std::string&
                    dir.c_str());
       continue;
     }
-    if (!parseRegionSamplesCsv(readText(csv), samples, problem)) {
+    const std::string text = readText(csv);
+    if (!parseRegionSamplesCsv(text, samples, problem)) {
       std::fprintf(stderr, "fibermps: %s: %s\n", csv.c_str(), problem.c_str());
       continue;
     }
     runs.push_back(samples);
+    if (texts) texts->push_back(text);
   }
-  if (runs.empty()) {
-    std::fprintf(stderr, "fibermps: no orientation statistics to merge\n");
-    return 1;
-  }
-  const std::vector<RegionSample> merged = mergeRuns(runs);
+  return runs;
+}
+
+// Writes the merge of `merged` (from `runs` of `attempted` runs) as CSV and SVG and prints
+// the table. Exit code 0, 1 when it could not be written.
+int writeMerged(const std::vector<RegionSample>& merged, std::size_t runs, std::size_t attempted,
+                const std::string& outputCsv) {
   const std::string svg = std::filesystem::path(outputCsv).replace_extension(".svg").string();
-  const std::string title = "merged orientation statistics of " + std::to_string(runs.size()) + " runs";
+  const std::string title = "merged orientation statistics of " + std::to_string(runs) + " runs";
   if (!writeFileAtomically(outputCsv, regionSamplesCsv(merged)) ||
       !writeFileAtomically(svg, orientationHistogramsSvg(merged, title))) {
     std::fprintf(stderr, "fibermps: cannot write %s or %s\n", outputCsv.c_str(), svg.c_str());
     return 1;
   }
-  std::printf("merged %zu of %zu runs into %s and %s\n", runs.size(), dirs.size(), outputCsv.c_str(), svg.c_str());
+  std::printf("merged %zu of %zu runs into %s and %s\n", runs, attempted, outputCsv.c_str(), svg.c_str());
   printTable(merged);
+  return 0;
+}
+
+}  // namespace
+
+int mergeRunDirectories(const std::vector<std::string>& dirs, const std::string& outputCsv) {
+  const std::vector<std::vector<RegionSample>> runs = readRunStatistics(dirs);
+  if (runs.empty()) {
+    std::fprintf(stderr, "fibermps: no orientation statistics to merge\n");
+    return 1;
+  }
+  if (writeMerged(mergeRuns(runs), runs.size(), dirs.size(), outputCsv) != 0) return 1;
   return runs.size() == dirs.size() ? 0 : 1;
 }
 
 int runEnsemble(const EnsembleOptions& options) {
+  const Cluster cluster;  // under mpirun: rank r runs the seeds r, r + size, ...
+  if (!cluster.problem().empty()) {
+    std::fprintf(stderr, "fibermps: %s\n", cluster.problem().c_str());
+    return 1;
+  }
+  const bool root = cluster.rank() == 0;
   LoadedScene loaded = loadSceneFile(options.scenePath, options.overrides);
   if (!loaded.ok()) {
+    if (!root) return 2;  // rank 0 tells
     for (const SceneError& e : loaded.errors) std::fprintf(stderr, "%s: %s\n", options.scenePath.c_str(), e.line().c_str());
     std::fprintf(stderr, "fibermps: %zu problem%s in the scene; nothing was run or written\n", loaded.errors.size(),
                  loaded.errors.size() == 1 ? "" : "s");
@@ -104,7 +129,10 @@ int runEnsemble(const EnsembleOptions& options) {
                                         : std::filesystem::path(options.outputDir);
   std::filesystem::create_directories(dir);
   const long seed0 = options.seed0 >= 0 ? options.seed0 : static_cast<long>(loaded.scene.seed);
-  const int jobs = options.jobs > 0 ? options.jobs : std::max(1u, std::thread::hardware_concurrency());
+  // Ranks on one machine share its cores.
+  const int jobs = options.jobs > 0 ? options.jobs
+                                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
+                                                      cluster.localSize());
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
 
   std::vector<std::string> runDirs;
@@ -120,9 +148,15 @@ int runEnsemble(const EnsembleOptions& options) {
         return;
       }
   };
-  std::printf("ensemble: %d runs of %s, seeds %ld-%ld, %d at a time, into %s\n", options.runs,
-              options.scenePath.c_str(), seed0, seed0 + options.runs - 1, jobs, dir.c_str());
-  for (int r = 0; r < options.runs; ++r) {
+  if (root)
+    std::printf("ensemble: %d runs of %s, seeds %ld-%ld, %d at a time%s, into %s\n", options.runs,
+                options.scenePath.c_str(), seed0, seed0 + options.runs - 1, jobs,
+                cluster.size() > 1 ? (" on each of " + std::to_string(cluster.size()) + " MPI ranks").c_str() : "",
+                dir.c_str());
+  std::fflush(stdout);
+  std::vector<int> mine;  // this rank's share of the runs
+  for (int r = cluster.rank(); r < options.runs; r += cluster.size()) mine.push_back(r);
+  for (const int r : mine) {
     const long seed = seed0 + r;
     const std::filesystem::path runDir = dir / ("seed_" + std::to_string(seed));
     runDirs.push_back(runDir.string());
@@ -152,21 +186,52 @@ int runEnsemble(const EnsembleOptions& options) {
   }
   while (!running.empty()) reapOne();
 
-  int failed = 0;
+  long failedHere = 0;
   for (const auto& [seed, code] : exitCodes) {
     if (code == 0) continue;
-    ++failed;
+    ++failedHere;
     std::fprintf(stderr, "fibermps: seed %ld failed (exit %d): %s\n", seed, code,
                  lastLine(dir / ("seed_" + std::to_string(seed) + ".log")).c_str());
   }
-  std::printf("ensemble: %d of %d runs succeeded\n", options.runs - failed, options.runs);
+  const long failed = cluster.sum(failedHere);
+  if (root) std::printf("ensemble: %ld of %d runs succeeded\n", options.runs - failed, options.runs);
   if (loaded.scene.orientation.regions.empty()) return failed ? 1 : 0;
+
+  // Each rank sends the statistics of its runs to rank 0 (a few kB each, so the runs'
+  // own CSVs, joined by a record separator), which merges them as if it had run them all:
+  // the same file as a run on one machine.
   std::vector<std::string> good;
-  for (int r = 0; r < options.runs; ++r)
-    if (exitCodes[seed0 + r] == 0) good.push_back(runDirs[r]);
-  if (good.empty()) return 1;
-  const int merge = mergeRunDirectories(good, (dir / "orientation.csv").string());
-  return failed || merge ? 1 : 0;
+  for (std::size_t k = 0; k < mine.size(); ++k)
+    if (exitCodes[seed0 + mine[k]] == 0) good.push_back(runDirs[k]);
+  std::vector<std::string> texts;
+  readRunStatistics(good, &texts);
+  const char separator = '\x1e';
+  std::string joined;
+  for (const std::string& text : texts) joined += text + separator;
+  const std::vector<std::string> fromRanks = cluster.gatherToRoot(joined);
+  if (!root) return failed ? 1 : 0;
+  std::vector<std::vector<RegionSample>> parts;
+  for (const std::string& rankText : fromRanks) {
+    std::istringstream records(rankText);
+    std::string text;
+    while (std::getline(records, text, separator)) {
+      std::vector<RegionSample> samples;
+      std::string problem;
+      if (!parseRegionSamplesCsv(text, samples, problem)) {
+        std::fprintf(stderr, "fibermps: statistics from another rank did not parse: %s\n", problem.c_str());
+        return 1;
+      }
+      parts.push_back(samples);
+    }
+  }
+  const long merged = static_cast<long>(parts.size());
+  if (parts.empty()) {
+    std::fprintf(stderr, "fibermps: no orientation statistics to merge\n");
+    return 1;
+  }
+  const int write = writeMerged(mergeRuns(parts), static_cast<std::size_t>(merged),
+                                static_cast<std::size_t>(options.runs), (dir / "orientation.csv").string());
+  return failed || write || merged < options.runs ? 1 : 0;
 }
 
 }  // namespace fibermps

@@ -1,7 +1,8 @@
 // Seed ensembles through the command line: `fibermps ensemble` runs the seeds into their
 // own folders and merges their orientation statistics (counts summed); the same seed
 // gives the same statistics twice; `fibermps merge` names a run without statistics and
-// still merges the others.
+// still merges the others; under `mpirun -np 2` (when built with MPI) the ranks share the
+// seeds and rank 0 writes the same merge as one machine does.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -98,5 +99,25 @@ TEST_F(Ensemble, MergeNamesARunWithoutStatisticsAndMergesTheRest) {
     EXPECT_NE(text.find(">upper</text>"), std::string::npos) << svg;
   }
 }
+
+#ifdef FIBERMPS_MPIEXEC
+TEST_F(Ensemble, TwoMpiRanksShareTheSeedsAndRankZeroWritesTheSameMerge) {
+  ASSERT_EQ(run("ensemble " + scene.string() + " --runs 3 --jobs 1 --out " + (dir / "serial").string(), dir / "log"), 0)
+      << read(dir / "log");
+  // Open MPI refuses root unless told; CI runs as root.
+  const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " + std::string(FIBERMPS_MPIEXEC) +
+                             " -np 2 --oversubscribe " + FIBERMPS_BINARY + " ensemble " + scene.string() +
+                             " --runs 3 --jobs 1 --out " + (dir / "mpi").string() + " >" + (dir / "mpi.log").string() +
+                             " 2>&1";
+  const int status = std::system(mpirun.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << read(dir / "mpi.log");
+  const std::string log = read(dir / "mpi.log");
+  EXPECT_NE(log.find("on each of 2 MPI ranks"), std::string::npos) << log;
+  EXPECT_NE(log.find("merged 3 of 3 runs"), std::string::npos) << log;
+  for (int seed = 1; seed <= 3; ++seed)
+    EXPECT_TRUE(fs::exists(dir / "mpi" / ("seed_" + std::to_string(seed)) / "orientation.csv")) << seed;
+  EXPECT_EQ(read(dir / "mpi" / "orientation.csv"), read(dir / "serial" / "orientation.csv"));
+}
+#endif
 
 }  // namespace fibermps
