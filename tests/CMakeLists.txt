@@ -59,6 +59,10 @@ fibermps_test(straight_path_test LABEL validation TIMEOUT 600
   SOURCES validation/StraightPathTest.cpp LIBS fibermps_app_lib)
 fibermps_test(inflow_fibers_test LABEL validation TIMEOUT 300
   SOURCES validation/InflowFibersTest.cpp LIBS fibermps_app_lib)
+fibermps_test(skin_core_test LABEL validation TIMEOUT 900
+  SOURCES validation/SkinCoreTest.cpp LIBS fibermps_app_lib)
+fibermps_test(t_bifurcation_test LABEL validation TIMEOUT 600
+  SOURCES validation/TBifurcationTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fill_test LABEL validation TIMEOUT 300
   SOURCES validation/FillTest.cpp LIBS fibermps_app_lib)
 fibermps_test(ensemble_test LABEL validation TIMEOUT 300
