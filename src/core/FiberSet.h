@@ -59,8 +59,12 @@ struct FiberSet {
 // material behind it (away from normal, which points into the fluid) `thickness` deep.
 struct WallSlab {
   Vec2 a = Vec2::Zero(), b = Vec2::Zero();
-  Vec2 normal = Vec2::Zero();
+  Vec2 normal = Vec2::Zero();  // towards the fluid
   double thickness = 0.0;
+  // How far the slab reaches past a and past b: a thickness closes the notch where walls
+  // meet at an open end or where the wall turns towards the fluid; 0 where it turns away
+  // (a corner of the fluid like a branch's entrance), which the reach would block.
+  double reachA = 0.0, reachB = 0.0;
 };
 
 // Angle in degrees folded into [0, 180): a fiber has no head or tail.

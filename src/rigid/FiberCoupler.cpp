@@ -22,10 +22,10 @@ FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls,
   for (int a = 0; a < 2; ++a) imagesPerFiber_ += domain.periodic[a] ? 1 : 0;
   addBodies();
   for (const WallSlab& w : walls) {
-    // The slab reaches past the ends of its segment so that corners are closed.
+    // The slab reaches past the ends of its segment where that closes a corner.
     const Vec2 along = (w.b - w.a).normalized();
-    const Vec2 centre = 0.5 * (w.a + w.b) - 0.5 * w.thickness * w.normal;
-    const Vec2 half(0.5 * (w.b - w.a).norm() + w.thickness, 0.5 * w.thickness);
+    const Vec2 centre = 0.5 * (w.a + w.b) + 0.5 * (w.reachB - w.reachA) * along - 0.5 * w.thickness * w.normal;
+    const Vec2 half(0.5 * ((w.b - w.a).norm() + w.reachA + w.reachB), 0.5 * w.thickness);
     world_->addStaticBox(centre, half, std::atan2(along.y(), along.x()));
   }
 }

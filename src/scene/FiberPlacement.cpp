@@ -214,6 +214,7 @@ std::vector<WallSlab> wallSlabs(const GeometrySpec& spec, double l0) {
       slabs.push_back(s);
       continue;
     }
+    const std::size_t first = slabs.size();
     for (std::size_t k = 0; k + 1 < w.polyline.size(); ++k) {
       const Vec2 d = (w.polyline[k + 1] - w.polyline[k]).normalized();
       WallSlab s;
@@ -221,7 +222,18 @@ std::vector<WallSlab> wallSlabs(const GeometrySpec& spec, double l0) {
       s.b = w.polyline[k + 1];
       s.normal = w.onLeft ? Vec2(d.y(), -d.x()) : Vec2(-d.y(), d.x());  // away from the layers
       s.thickness = w.layers * l0;
+      s.reachA = s.reachB = s.thickness;
       slabs.push_back(s);
+    }
+    // A joint where the next segment turns towards the layers leaves the slabs overlapping
+    // at the corner; reaching past it would put wall into the fluid.
+    const std::size_t count = slabs.size() - first;
+    const bool closed = count > 1 && (w.polyline.front() - w.polyline.back()).norm() < 1e-12;
+    for (std::size_t k = 0; k < count; ++k) {
+      if (k + 1 == count && !closed) break;
+      WallSlab& s = slabs[first + k];
+      WallSlab& next = slabs[first + (k + 1) % count];
+      if ((next.b - next.a).dot(s.normal) < 0.0) s.reachB = next.reachA = 0.0;
     }
   }
   return slabs;

@@ -155,7 +155,7 @@ TEST(FiberCoupler, FiberDrivenAtAWallDoesNotPassThroughIt) {
   floor.a = Vec2(-5e-3, 0);
   floor.b = Vec2(5e-3, 0);
   floor.normal = Vec2(0, 1);
-  floor.thickness = 3 * kL0;
+  floor.thickness = floor.reachA = floor.reachB = 3 * kL0;
   FiberCoupler coupler(rig.fibers, {floor}, rig.domain);
   const double dt = 1e-4;
   for (int s = 0; s < 100; ++s) {

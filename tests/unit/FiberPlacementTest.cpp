@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/Segment.h"
+#include "scene/FiberPlacement.h"
 #include "scene/SceneLoader.h"
 
 namespace fibermps {
@@ -119,6 +120,35 @@ TEST(FiberPlacement, ImpossibleFractionIsRefused) {
   const std::string e = errors(loadSceneText(j.dump()));
   EXPECT_NE(e.find("fibers.generate[0]"), std::string::npos) << e;
   EXPECT_NE(e.find("placed only"), std::string::npos) << e;
+}
+
+// What fibers collide with: a slab per wall segment, reaching a wall thickness past its
+// ends to close the corners, except where the wall turns towards its layers (the entrance
+// of the T-bifurcation's branches): there the reach would stand in the fluid, and a fiber
+// beside the corner stuck on it while the resin piled up (seed 2, n = 3 n0 at 0.072 s).
+TEST(FiberPlacement, WallSlabsReachPastTheirEndsOnlyWhereThatStaysInTheWall) {
+  GeometrySpec spec;
+  WallSpec w;
+  // The inlet's lower wall and the -y branch's left wall, travelled towards the inlet: the
+  // layers on the left are below the inlet and left of the branch.
+  w.polyline = {Vec2(15e-3, -60e-3), Vec2(15e-3, -2.5e-3), Vec2(0, -2.5e-3)};
+  spec.walls.push_back(w);
+  WallSpec cap;  // a closed end: from the branch's left wall round to its right wall
+  cap.polyline = {Vec2(15e-3, 25e-3), Vec2(20e-3, 25e-3), Vec2(20e-3, 0)};
+  spec.walls.push_back(cap);
+  const double l0 = 0.25e-3, t = 3 * l0;
+  const std::vector<WallSlab> slabs = wallSlabs(spec, l0);
+  ASSERT_EQ(slabs.size(), 4u);
+  // The branch entrance (15, -2.5) mm: the wall turns towards its layers.
+  EXPECT_DOUBLE_EQ(slabs[0].reachA, t);
+  EXPECT_DOUBLE_EQ(slabs[0].reachB, 0.0);
+  EXPECT_DOUBLE_EQ(slabs[1].reachA, 0.0);
+  EXPECT_DOUBLE_EQ(slabs[1].reachB, t);
+  // The closed end's corner (20, 25) mm turns towards the fluid: both reach into the wall.
+  EXPECT_DOUBLE_EQ(slabs[2].reachB, t);
+  EXPECT_DOUBLE_EQ(slabs[3].reachA, t);
+  EXPECT_GT(slabs[0].normal.x(), 0.0);  // the branch's fluid is at x > 15 mm
+  EXPECT_GT(slabs[1].normal.y(), 0.0);  // the inlet's fluid is above y = -2.5 mm
 }
 
 }  // namespace fibermps
