@@ -21,7 +21,7 @@ constexpr int kReorderEvery = 25;  // steps between sorting particles by cell
 FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Kernel& kernel,
                          const SolverSettings& settings)
     : particles_(particles), domain_(domain), kernel_(kernel), settings_(settings),
-      implicitViscosity_(settings.pressure.tolerance, settings.pressure.maxIterations),
+      implicitViscosity_(settings.fluid.viscositySolver, settings.pressure.tolerance, settings.pressure.maxIterations),
       stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation}),
       wallMotion_(particles, settings.reciprocatingWalls) {
   pressureSolver_ = makeLinearSolver(settings.pressure.solver, settings.pressure.tolerance,

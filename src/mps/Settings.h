@@ -14,6 +14,7 @@ struct FluidSettings {
   double density = 1000.0;   // kg/m^3
   double viscosity = 1e-3;   // dynamic, Pa s
   std::string viscosityScheme = "auto";
+  std::string viscositySolver = "cg";  // implicit steps: cg | cholmod
   // Implicit steps: Uzawa updates of the Stokes pressure per step, and their relaxation
   // (see StokesPressure.h). 0 iterations: the plain implicit predictor.
   int stokesIterations = 0;

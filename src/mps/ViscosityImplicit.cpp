@@ -4,8 +4,8 @@
 
 namespace fibermps {
 
-ImplicitViscosity::ImplicitViscosity(double tolerance, int maxIterations)
-    : solver_(makeLinearSolver("cg", tolerance, maxIterations)) {}
+ImplicitViscosity::ImplicitViscosity(const std::string& solver, double tolerance, int maxIterations)
+    : solver_(makeLinearSolver(solver, tolerance, maxIterations)) {}
 
 ImplicitViscosityReport ImplicitViscosity::predict(ParticleSet& particles, const Neighbourhood& nb,
                                                    double nu, const Vec2& gravity, double dt,

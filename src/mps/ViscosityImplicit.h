@@ -31,7 +31,9 @@ struct ImplicitViscosityReport {
 
 class ImplicitViscosity {
  public:
-  explicit ImplicitViscosity(double tolerance, int maxIterations);
+  // solver: "cg" (warm-started from the current velocity) or "cholmod" (one factor per
+  // matrix, reused for both components and every Uzawa iteration of a step).
+  ImplicitViscosity(const std::string& solver, double tolerance, int maxIterations);
   // extraAcceleration: per-particle acceleration added to gravity; startVelocity: u^k when
   // particles.velocity no longer holds it (then positions are left alone).
   ImplicitViscosityReport predict(ParticleSet& particles, const Neighbourhood& nb, double nu,

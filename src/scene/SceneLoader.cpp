@@ -200,6 +200,7 @@ Scene readScene(const json& root, SceneErrors& errors) {
   s.fluid.density = fluid.number("density", 1000.0, Range::positive());
   s.fluid.viscosity = fluid.number("viscosity", 1e-3, Range::nonNegative());
   s.fluid.viscosityScheme = fluid.choice("viscosity_scheme", "auto", {"auto", "explicit", "implicit"});
+  s.fluid.viscositySolver = fluid.choice("viscosity_solver", "cg", {"cg", "cholmod"});
   s.fluid.stokesIterations = static_cast<int>(fluid.integer("stokes_iterations", 0, 0, 50));
   s.fluid.stokesRelaxation = fluid.number("stokes_relaxation", 0.8, Range::leftOpen(0.0, 2.0));
   fluid.rejectUnknownKeys();

@@ -126,6 +126,30 @@ TEST(Couette, ImplicitAndExplicitAgree) {
   EXPECT_LT(difference, 0.01);
 }
 
+// The implicit step's two solvers (fluid.viscosity_solver) solve the same system: CG to its
+// 1e-8 relative residual, CHOLMOD exactly with one factor reused for both components and
+// all 12 Uzawa iterations of a step. Their profiles agree to 1e-6 of V.
+TEST(Couette, CholmodAndConjugateGradientsGiveTheSameImplicitStep) {
+  std::vector<std::vector<double>> profiles;
+  for (const char* solver : {"cg", "cholmod"}) {
+    std::filesystem::path dir;
+    const RunSummary s = runSceneFile(sceneFile("couette.json"),
+                                      {"fluid.viscosity=0.09", "fluid.viscosity_scheme=implicit",
+                                       std::string("fluid.viscosity_solver=") + solver, "fluid.stokes_iterations=12",
+                                       "fluid.stokes_relaxation=0.3", "time.end=0.01",
+                                       "analysis.probes.0.window=[0.01,0.01]"},
+                                      dir);
+    ASSERT_EQ(s.status, "ok") << s.message;
+    profiles.push_back(readCsv(dir / "probe_profile.csv").column("velocity_x"));
+    std::filesystem::remove_all(dir);
+  }
+  ASSERT_EQ(profiles[0].size(), profiles[1].size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < profiles[0].size(); ++k) worst = std::max(worst, std::abs(profiles[0][k] - profiles[1][k]) / V);
+  std::printf("couette, cholmod vs cg (12 Uzawa iterations) at t = 0.01 s: largest difference %.2e of V\n", worst);
+  EXPECT_LT(worst, 1e-6);
+}
+
 // A box the resin fills, whose plates only slide along the periodic axis, has no free
 // surface to search for; a dam break does.
 TEST(Stages, FreeSurfaceSearchOnlyWhereTheFluidHasRoom) {
