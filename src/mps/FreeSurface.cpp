@@ -32,7 +32,8 @@ int detectFreeSurface(ParticleSet& particles, const Neighbourhood& nb,
   for (int i = 0; i < n; ++i) {
     bool onSurface = particles.kind[i] != ParticleKind::DummyWall && particles.pnd[i] < pndLimit &&
                      neighbourCount[i] < countLimit;
-    if (onSurface && criteria.asymmetry > 0.0 && particles.pnd[i] >= depletedLimit) onSurface = neighbourAsymmetry(nb, i) > criteria.asymmetry;
+    if (onSurface && criteria.asymmetry > 0.0 && particles.pnd[i] >= depletedLimit)
+      onSurface = neighbourAsymmetry(nb, i) > criteria.asymmetry;
     particles.freeSurface[i] = onSurface ? 1 : 0;
     surface += onSurface;
   }
