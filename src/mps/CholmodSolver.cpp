@@ -2,6 +2,9 @@
 // particles move, so the analysis is redone for every new matrix; asked again with the
 // same matrix (the implicit viscosity solves one matrix for two components and every
 // Uzawa iteration of a step) it reuses the factor: one comparison of the arrays instead.
+// Simplicial, not supernodal: these 2D particle matrices (1e4 unknowns, ~20 per row) make
+// small supernodes, where the supernodal path's BLAS calls cost more than they save (the
+// T-bifurcation's first 0.06 s: predictor 9.1 s supernodal, 6.1 s simplicial).
 #include <algorithm>
 
 #include <Eigen/CholmodSupport>
@@ -37,7 +40,7 @@ class CholmodSolver final : public LinearSolver {
   }
 
  private:
-  Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower> llt_;
+  Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower> llt_;
   SparseMatrix last_;  // the matrix llt_ holds the factor of
   bool factored_ = false;
 

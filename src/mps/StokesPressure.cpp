@@ -15,15 +15,30 @@ void StokesPressure::carryOver(const ParticleSet& p) {
   }
 }
 
-void StokesPressure::extendToWalls(const ParticleSet& p, const Neighbourhood& nb) {
-  const auto movable = [&](int j) { return isMovable(p.kind[j]); };
+void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb) {
+  // The predictor moves no particle, so the operators' coefficients hold for every
+  // iteration: found once, without the neighbour list's skin.
+  const std::size_t n = p.size();
+  const double scale = Kernel::dim / nb.kernel.n0;
+  pairStart_.assign(n + 1, 0);
+  pairs_.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    forEachNeighbour(nb, static_cast<int>(i), AllNeighbours{}, [&](int j, const Vec2& r, double r2, double w) {
+      pairs_.push_back({j, isMovable(p.kind[j]), w, Vec2((scale * w / r2) * r)});
+    });
+    pairStart_[i + 1] = pairs_.size();
+  }
+}
+
+void StokesPressure::extendToWalls(const ParticleSet& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (isMovable(p.kind[i])) continue;
     double sum = 0.0, weight = 0.0;
-    forEachNeighbour(nb, static_cast<int>(i), movable, [&](int j, const Vec2&, double, double w) {
-      sum += w * q_[j];
-      weight += w;
-    });
+    for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
+      if (!pairs_[s].movable) continue;
+      sum += pairs_[s].w * q_[pairs_[s].j];
+      weight += pairs_[s].w;
+    }
     q_[i] = weight > 0.0 ? sum / weight : 0.0;
   }
 }
@@ -34,36 +49,48 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   const std::size_t n = p.size();
   q_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) q_[i] = at(p, i);
-  start_ = p.velocity;
   startPosition_ = p.position;
   force_.assign(n, Vec2::Zero());
+  collectPairs(p, nb);
+  viscosity.assemble(p, nb, nu, gravity, dt);
   // Q is solved on the movable particles and extended to the walls beside them; its
   // divergence sees every neighbour, so walls still hold the fluid.
-  const auto movable = [&](int j) { return isMovable(p.kind[j]); };
   const auto solving = [&](std::size_t i) { return isMovable(p.kind[i]) && !p.freeSurface[i]; };
 
   ImplicitViscosityReport report;
   long iterations = 0;
   for (int m = 0;; ++m) {
-    extendToWalls(p, nb);
-    for (std::size_t i = 0; i < n; ++i)
-      force_[i] = isMovable(p.kind[i])
-                      ? Vec2((-1.0 / density) * gradientAt(nb, static_cast<int>(i), q_, q_[i]))
-                      : Vec2::Zero();
-    report = viscosity.predict(p, nb, nu, gravity, dt, &force_, &start_);
+    extendToWalls(p);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!isMovable(p.kind[i])) continue;
+      Vec2 gradient = Vec2::Zero();
+      for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+        gradient += (q_[pairs_[s].j] - q_[i]) * pairs_[s].g;
+      force_[i] = (-1.0 / density) * gradient;
+    }
+    report = viscosity.solve(p, &force_);
     iterations += report.iterations;
     if (!report.ok || m == settings_.iterations) break;
     const double step = settings_.relaxation * mu;
-    for (std::size_t i = 0; i < n; ++i)
-      q_[i] = solving(i) ? q_[i] - step * divergenceAt(nb, static_cast<int>(i), p.velocity) : 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!solving(i)) {
+        if (isMovable(p.kind[i])) q_[i] = 0.0;
+        continue;
+      }
+      double divergence = 0.0;
+      for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+        divergence += (p.velocity[pairs_[s].j] - p.velocity[i]).dot(pairs_[s].g);
+      q_[i] -= step * divergence;
+    }
     average_ = q_;
     for (std::size_t i = 0; i < n; ++i) {
       if (!solving(i)) continue;
       double sum = q_[i], weight = 1.0;
-      forEachNeighbour(nb, static_cast<int>(i), movable, [&](int j, const Vec2&, double, double w) {
-        sum += w * q_[j];
-        weight += w;
-      });
+      for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
+        if (!pairs_[s].movable) continue;
+        sum += pairs_[s].w * q_[pairs_[s].j];
+        weight += pairs_[s].w;
+      }
       average_[i] = sum / weight;
     }
     q_.swap(average_);

@@ -53,9 +53,18 @@ class StokesPressure {
   StokesPressureSettings settings_;
   std::vector<double> byId_;
   std::vector<double> q_, average_;
-  std::vector<Vec2> force_, start_, startPosition_;
+  std::vector<Vec2> force_, startPosition_;
+  struct Pair {
+    int j;
+    bool movable;
+    double w;
+    Vec2 g;  // d/n0 w r / |r|^2: grad and div of Eq. 3 are sums of g times differences
+  };
+  std::vector<Pair> pairs_;               // within re, grouped by particle
+  std::vector<std::size_t> pairStart_;    // pairs of i: [pairStart_[i], pairStart_[i + 1])
 
-  void extendToWalls(const ParticleSet& particles, const Neighbourhood& nb);
+  void collectPairs(const ParticleSet& particles, const Neighbourhood& nb);
+  void extendToWalls(const ParticleSet& particles);
 };
 
 }  // namespace fibermps

@@ -7,11 +7,31 @@ namespace fibermps {
 ImplicitViscosity::ImplicitViscosity(const std::string& solver, double tolerance, int maxIterations)
     : solver_(makeLinearSolver(solver, tolerance, maxIterations)) {}
 
-ImplicitViscosityReport ImplicitViscosity::predict(ParticleSet& particles, const Neighbourhood& nb,
-                                                   double nu, const Vec2& gravity, double dt,
-                                                   const std::vector<Vec2>* extra,
-                                                   const std::vector<Vec2>* start) {
-  if (fibers_) return predictWithFibers(particles, nb, nu, gravity, dt, extra, start);
+void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourhood& nb, double nu,
+                                 const Vec2& gravity, double dt) {
+  dt_ = dt;
+  assembledFibers_ = fibers_;
+  if (fibers_)
+    assembleWithFibers(particles, nb, nu, gravity);
+  else
+    assembleFluid(particles, nb, nu, gravity);
+}
+
+ImplicitViscosityReport ImplicitViscosity::solve(ParticleSet& particles, const std::vector<Vec2>* extra) {
+  return assembledFibers_ ? solveWithFibers(particles, extra) : solveFluid(particles, extra);
+}
+
+ImplicitViscosityReport ImplicitViscosity::predict(ParticleSet& particles, const Neighbourhood& nb, double nu,
+                                                   const Vec2& gravity, double dt) {
+  assemble(particles, nb, nu, gravity, dt);
+  const ImplicitViscosityReport report = solve(particles);
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    if (isMovable(particles.kind[i])) particles.position[i] += dt * particles.velocity[i];
+  return report;
+}
+
+void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighbourhood& nb, double nu,
+                                      const Vec2& gravity) {
   const int n = static_cast<int>(particles.size());
   unknownOf_.assign(n, -1);
   particleOf_.clear();
@@ -21,14 +41,13 @@ ImplicitViscosityReport ImplicitViscosity::predict(ParticleSet& particles, const
     particleOf_.push_back(i);
   }
   const int m = static_cast<int>(particleOf_.size());
-  const double c = dt * nu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
-  Eigen::VectorXd bx(m), by(m), x(m), y(m);
+  const double c = dt_ * nu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
+  for (Eigen::VectorXd* v : {&rhs_[0], &rhs_[1], &solution_[0], &solution_[1]}) v->resize(m);
   triplets_.clear();
   for (int row = 0; row < m; ++row) {
     const int i = particleOf_[row];
     double diagonal = 1.0;
-    Vec2 rhs = (start ? (*start)[i] : particles.velocity[i]) + dt * gravity;
-    if (extra) rhs += dt * (*extra)[i];
+    Vec2 rhs = particles.velocity[i] + dt_ * gravity;
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double, double w) {
       const int col = unknownOf_[j];
       if (col >= 0) {
@@ -41,28 +60,31 @@ ImplicitViscosityReport ImplicitViscosity::predict(ParticleSet& particles, const
       }
     });
     triplets_.emplace_back(row, row, diagonal);
-    bx[row] = rhs.x();
-    by[row] = rhs.y();
-    x[row] = particles.velocity[i].x();
-    y[row] = particles.velocity[i].y();
+    rhs_[0][row] = rhs.x();
+    rhs_[1][row] = rhs.y();
+    solution_[0][row] = particles.velocity[i].x();
+    solution_[1][row] = particles.velocity[i].y();
   }
   matrix_.resize(m, m);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+}
 
+ImplicitViscosityReport ImplicitViscosity::solveFluid(ParticleSet& particles, const std::vector<Vec2>* extra) {
+  const int m = static_cast<int>(particleOf_.size());
   ImplicitViscosityReport report;
-  for (auto [b, u] : {std::pair{&bx, &x}, std::pair{&by, &y}}) {
-    const SolveReport r = solver_->solve(matrix_, *b, *u);
+  for (int component = 0; component < 2; ++component) {
+    b_ = rhs_[component];
+    if (extra)
+      for (int row = 0; row < m; ++row) b_[row] += dt_ * (*extra)[particleOf_[row]][component];
+    const SolveReport r = solver_->solve(matrix_, b_, solution_[component]);
     report.iterations += r.iterations;
     if (!r.ok) {
       report.ok = false;
       report.message = "implicit viscosity: " + r.message;
     }
   }
-  for (int row = 0; row < m; ++row) {
-    const int i = particleOf_[row];
-    particles.velocity[i] = Vec2(x[row], y[row]);
-    if (!start) particles.position[i] += dt * particles.velocity[i];
-  }
+  for (int row = 0; row < m; ++row)
+    particles.velocity[particleOf_[row]] = Vec2(solution_[0][row], solution_[1][row]);
   return report;
 }
 

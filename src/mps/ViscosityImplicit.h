@@ -2,8 +2,12 @@
 // Predictor with implicit viscosity: (I - dt nu <lap>) u* = u^k + dt g over the movable
 // particles, walls entering with their prescribed velocity on the right-hand side, so
 // the matrix is symmetric, strictly diagonally dominant and positive definite; the two
-// components are solved by warm-started CG. Then r* = r + dt u*. Unlike the explicit
-// scheme it has no viscous time-step limit (dt nu / l0^2 can be in the hundreds).
+// components are solved by warm-started CG or CHOLMOD. Then r* = r + dt u*. Unlike the
+// explicit scheme it has no viscous time-step limit (dt nu / l0^2 can be in the hundreds).
+//
+// assemble() builds the matrix and the fixed part of the right-hand side once per step;
+// solve() may then be called many times with different extra accelerations (the Stokes
+// pressure's Uzawa iterations), each reusing the matrix (and CHOLMOD's factor).
 //
 // With fibers (setFibers), each fiber is rigid inside the solve: its particles' velocities
 // are v + omega x d of three unknowns per fiber, and the system is the Galerkin restriction
@@ -31,15 +35,18 @@ struct ImplicitViscosityReport {
 
 class ImplicitViscosity {
  public:
-  // solver: "cg" (warm-started from the current velocity) or "cholmod" (one factor per
-  // matrix, reused for both components and every Uzawa iteration of a step).
+  // solver: "cg" (warm-started from the last solution) or "cholmod" (one factor per
+  // assembled matrix, reused for both components and every solve of a step).
   ImplicitViscosity(const std::string& solver, double tolerance, int maxIterations);
-  // extraAcceleration: per-particle acceleration added to gravity; startVelocity: u^k when
-  // particles.velocity no longer holds it (then positions are left alone).
+  // The system at the particles' current positions; u^k is particles.velocity.
+  void assemble(const ParticleSet& particles, const Neighbourhood& nb, double nu, const Vec2& gravity,
+                double dt);
+  // u* of the assembled system with a per-particle acceleration added to gravity
+  // (nullptr: none), written to particles.velocity of the movable particles.
+  ImplicitViscosityReport solve(ParticleSet& particles, const std::vector<Vec2>* extraAcceleration = nullptr);
+  // assemble, solve, then r* = r^k + dt u*.
   ImplicitViscosityReport predict(ParticleSet& particles, const Neighbourhood& nb, double nu,
-                                  const Vec2& gravity, double dt,
-                                  const std::vector<Vec2>* extraAcceleration = nullptr,
-                                  const std::vector<Vec2>* startVelocity = nullptr);
+                                  const Vec2& gravity, double dt);
   // Fibers to keep rigid in the solve (nullptr or empty: none); their state is at r^k.
   void setFibers(const FiberSet* fibers, double fluidDensity) {
     fibers_ = fibers && !fibers->empty() ? fibers : nullptr;
@@ -47,17 +54,24 @@ class ImplicitViscosity {
   }
 
  private:
-  ImplicitViscosityReport predictWithFibers(ParticleSet& particles, const Neighbourhood& nb,
-                                            double nu, const Vec2& gravity, double dt,
-                                            const std::vector<Vec2>* extraAcceleration,
-                                            const std::vector<Vec2>* startVelocity);
+  void assembleFluid(const ParticleSet& particles, const Neighbourhood& nb, double nu, const Vec2& gravity);
+  void assembleWithFibers(const ParticleSet& particles, const Neighbourhood& nb, double nu,
+                          const Vec2& gravity);
+  ImplicitViscosityReport solveFluid(ParticleSet& particles, const std::vector<Vec2>* extraAcceleration);
+  ImplicitViscosityReport solveWithFibers(ParticleSet& particles, const std::vector<Vec2>* extraAcceleration);
+
   const FiberSet* fibers_ = nullptr;
+  const FiberSet* assembledFibers_ = nullptr;  // fibers_ when assemble() ran
   double fluidDensity_ = 1.0;
+  double dt_ = 0.0;
 
   std::unique_ptr<LinearSolver> solver_;
   std::vector<int> unknownOf_, particleOf_;
   std::vector<Eigen::Triplet<double>> triplets_;
   SparseMatrix matrix_;
+  // Without fibers: one system per component. With fibers: one system of all unknowns
+  // in rhs_[0] / solution_[0].
+  Eigen::VectorXd rhs_[2], solution_[2], b_;
 };
 
 }  // namespace fibermps

@@ -25,10 +25,8 @@ struct EndPoint {
 
 }  // namespace
 
-ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& particles, const Neighbourhood& nb,
-                                                             double nu, const Vec2& gravity, double dt,
-                                                             const std::vector<Vec2>* extra,
-                                                             const std::vector<Vec2>* start) {
+void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const Neighbourhood& nb, double nu,
+                                           const Vec2& gravity) {
   const FiberSet& fibers = *fibers_;
   const int n = static_cast<int>(particles.size());
   const int fiberCount = static_cast<int>(fibers.size());
@@ -42,6 +40,7 @@ ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& partic
   const int fiberBase = 2 * static_cast<int>(particleOf_.size());
   const int size = fiberBase + 3 * fiberCount;
   const double rho = fluidDensity_, rhoFiber = fibers.density, mu = nu * rho;
+  const double dt = dt_;
   const double c = dt * mu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
 
   // Where fiber particle i meets a neighbour at displacement r: a lever of
@@ -72,13 +71,15 @@ ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& partic
     return e;
   };
 
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(size), x(size);
+  Eigen::VectorXd& b = rhs_[0];
+  Eigen::VectorXd& x = solution_[0];
+  b.setZero(size);
+  x.resize(size);
   triplets_.clear();
   // Mass term and right-hand side (per unit volume l0^2 x depth).
   for (std::size_t row = 0; row < particleOf_.size(); ++row) {
     const int i = particleOf_[row];
-    Vec2 rhs = (start ? (*start)[i] : particles.velocity[i]) + dt * gravity;
-    if (extra) rhs += dt * (*extra)[i];
+    const Vec2 rhs = particles.velocity[i] + dt * gravity;
     const int u = 2 * static_cast<int>(row);
     triplets_.emplace_back(u, u, rho);
     triplets_.emplace_back(u + 1, u + 1, rho);
@@ -102,18 +103,6 @@ ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& partic
     x[base + 1] = fiber.velocity.y();
     x[base + 2] = fiber.angularVelocity;
   }
-  if (extra)  // an extra force density rho a_i on each fiber particle (a pressure gradient)
-    for (int i = 0; i < n; ++i) {
-      if (particles.kind[i] != ParticleKind::Fiber) continue;
-      const Fiber& f = fibers.fibers[particles.fiberId[i]];
-      const Vec2 d = fibers.offset(f, particles.id[i] - f.firstId);
-      const Vec2 force = rho * (*extra)[i];
-      const int base = fiberBase + 3 * particles.fiberId[i];
-      b[base] += dt * force.x();
-      b[base + 1] += dt * force.y();
-      b[base + 2] += dt * (d.x() * force.y() - d.y() * force.x());
-    }
-
   // Pair terms: each pair once (from its lower index, or from the movable side of a wall).
   const auto addSquare = [&](const Row& row, double weight) {
     for (int p = 0; p < 2; ++p)
@@ -155,7 +144,34 @@ ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& partic
   }
   matrix_.resize(size, size);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+}
 
+ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particles, const std::vector<Vec2>* extra) {
+  const FiberSet& fibers = *assembledFibers_;
+  const int n = static_cast<int>(particles.size());
+  const int fiberBase = 2 * static_cast<int>(particleOf_.size());
+  const double rho = fluidDensity_, dt = dt_;
+  Eigen::VectorXd& b = b_;
+  Eigen::VectorXd& x = solution_[0];
+  b = rhs_[0];
+  if (extra) {
+    for (std::size_t row = 0; row < particleOf_.size(); ++row) {
+      const Vec2& a = (*extra)[particleOf_[row]];
+      b[2 * row] += rho * dt * a.x();
+      b[2 * row + 1] += rho * dt * a.y();
+    }
+    // an extra force density rho a_i on each fiber particle (a pressure gradient)
+    for (int i = 0; i < n; ++i) {
+      if (particles.kind[i] != ParticleKind::Fiber) continue;
+      const Fiber& f = fibers.fibers[particles.fiberId[i]];
+      const Vec2 d = fibers.offset(f, particles.id[i] - f.firstId);
+      const Vec2 force = rho * (*extra)[i];
+      const int base = fiberBase + 3 * particles.fiberId[i];
+      b[base] += dt * force.x();
+      b[base + 1] += dt * force.y();
+      b[base + 2] += dt * (d.x() * force.y() - d.y() * force.x());
+    }
+  }
   ImplicitViscosityReport report;
   const SolveReport r = solver_->solve(matrix_, b, x);
   report.iterations = r.iterations;
@@ -174,7 +190,6 @@ ImplicitViscosityReport ImplicitViscosity::predictWithFibers(ParticleSet& partic
       const int base = fiberBase + 3 * f;  // the fiber's (v_x, v_y, omega)
       particles.velocity[i] = Vec2(x[base], x[base + 1]) + x[base + 2] * Vec2(-d.y(), d.x());
     }
-    if (!start) particles.position[i] += dt * particles.velocity[i];
   }
   return report;
 }
