@@ -32,7 +32,8 @@ vtk_module_autoinit(TARGETS io_test MODULES ${VTK_LIBRARIES})
 fibermps_test(rigid_test LABEL unit
   SOURCES unit/BulletWorld2DTest.cpp unit/FiberCouplerTest.cpp LIBS fibermps_rigid)
 fibermps_test(analysis_test LABEL unit
-  SOURCES unit/OrientationStatsTest.cpp unit/JefferyOrbitTest.cpp LIBS fibermps_analysis)
+  SOURCES unit/OrientationStatsTest.cpp unit/JefferyOrbitTest.cpp unit/FillMonitorTest.cpp
+  LIBS fibermps_analysis)
 fibermps_test(cli_test LABEL unit
   SOURCES unit/CliTest.cpp LIBS fibermps_core)
 add_dependencies(cli_test fibermps)

@@ -38,7 +38,13 @@ bool FillMonitor::update(const ParticleSet& particles, double time) {
     }
     if (happened) times_[k] = time;
   }
-  if (fullAt_ < 0 && spec_.stopWhenFull && fluidFillsContainer(particles, domain_, cell_)) fullAt_ = time;
+  if (fullAt_ < 0 && spec_.stopWhenFull && fluidFillsContainer(particles, domain_, cell_)) {
+    fullAt_ = time;
+    // A box inside a full cavity is full, even where a void smaller than two cells is
+    // still empty in the box's own grid but not in the cavity's (they are aligned apart).
+    for (std::size_t k = 0; k < spec_.events.size(); ++k)
+      if (spec_.events[k].whenFull && times_[k] < 0) times_[k] = time;
+  }
   return fullAt_ >= 0;
 }
 

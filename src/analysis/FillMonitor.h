@@ -3,7 +3,8 @@
 // (paper 4.2: the front at the bottom wall at 0.04 s, the +y branch full at 0.13 s, all
 // full at 0.20 s). The cavity is full when no empty cell borders the fluid
 // (fluidFillsContainer); a box is reached when a resin or fiber particle is in it, and
-// full when every cell of about 2 l0 inside it holds a particle of any kind.
+// full when every cell of about 2 l0 inside it holds a particle of any kind, or when the
+// cavity is full, whichever comes first.
 #include <string>
 #include <utility>
 #include <vector>
