@@ -19,7 +19,8 @@
 //
 // Opt-in (fluid.stokes_iterations, default 0) while it is young: on the straight path it
 // takes the centre-velocity error from -28 % to -1.0 % and dP/dx from -80 % to -3.4 % with
-// 12 iterations, but its relaxation has to suit the scene: with a moving free-slip wall
+// 12 iterations (and about as well with 1-4, since Q carries over and so converges across
+// steps), but its relaxation has to suit the scene: with a moving free-slip wall
 // (Couette with a slipping plate) omega 0.5 and 0.8 blow up within four steps and 0.3
 // runs; on the straight path at l0 = 0.125 mm 0.8 diverges and 0.5 runs.
 #include <vector>
