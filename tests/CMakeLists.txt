@@ -56,6 +56,7 @@ function(fibermps_bench name source)
 endfunction()
 fibermps_bench(bench_straight_path bench/StraightPathBench.cpp)
 fibermps_bench(bench_fibers bench/FiberBench.cpp)
+fibermps_bench(bench_t_bifurcation bench/TBifurcationBench.cpp)
 fibermps_test(straight_path_test LABEL validation TIMEOUT 600
   SOURCES validation/StraightPathTest.cpp LIBS fibermps_app_lib)
 fibermps_test(inflow_fibers_test LABEL validation TIMEOUT 300

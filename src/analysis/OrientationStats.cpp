@@ -31,6 +31,22 @@ OrientationStats orientationStats(const std::vector<double>& angles, double binD
   return s;
 }
 
+double OrientationStats::alignment() const {
+  return 0.5 * (a11 + a22) + std::sqrt(0.25 * (a11 - a22) * (a11 - a22) + a12 * a12);
+}
+
+double OrientationStats::principalAngleDegrees() const {
+  double degrees = 0.5 * std::atan2(2.0 * a12, a11 - a22) * 180.0 / M_PI;
+  return degrees < 0.0 ? degrees + 180.0 : degrees;
+}
+
+double OrientationStats::peakDegrees() const {
+  std::size_t best = 0;
+  for (std::size_t b = 1; b < counts.size(); ++b)
+    if (counts[b] > counts[best]) best = b;
+  return (best + 0.5) * binDegrees;
+}
+
 OrientationStats mergeOrientationStats(const std::vector<OrientationStats>& parts) {
   OrientationStats m;
   if (parts.empty()) return m;

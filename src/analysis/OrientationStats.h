@@ -13,6 +13,13 @@ struct OrientationStats {
   long total = 0;
 
   double fraction(std::size_t bin) const { return total ? double(counts[bin]) / total : 0.0; }
+  // The tensor's larger eigenvalue: 1 when all fibers are parallel, 0.5 when random (how
+  // sharp the distribution is, whatever its direction).
+  double alignment() const;
+  // Its eigenvector's angle from x in [0, 180) degrees (the mean fiber direction).
+  double principalAngleDegrees() const;
+  // The centre of the fullest bin, degrees (the histogram's peak; the first on a tie).
+  double peakDegrees() const;
 };
 
 // angles in radians, any range (a fiber has no head: phi and phi + pi are the same).

@@ -36,6 +36,20 @@ TEST(OrientationStats, BinsAndTensorOfKnownAngles) {
   EXPECT_NEAR(s.a11 + s.a22, 1.0, 1e-12);
 }
 
+TEST(OrientationStats, AlignmentDirectionAndPeakOfASpreadAroundSixtyDegrees) {
+  const double d = M_PI / 180;
+  const OrientationStats s = orientationStats({51 * d, 63 * d, 64 * d, 76 * d});  // symmetric about 63.5
+  // In axes along 63.5 degrees the tensor is diagonal, its larger entry <cos^2 (phi - 63.5)>.
+  double c = 0;
+  for (double phi : {51.0, 63.0, 64.0, 76.0}) c += std::pow(std::cos((phi - 63.5) * d), 2) / 4;
+  EXPECT_NEAR(s.principalAngleDegrees(), 63.5, 1e-9);
+  EXPECT_NEAR(s.alignment(), c, 1e-12);
+  EXPECT_DOUBLE_EQ(s.peakDegrees(), 65.0);  // 63 and 64 share the bin 60-70
+  const OrientationStats random = orientationStats({0, 45 * d, 90 * d, 135 * d});
+  EXPECT_NEAR(random.alignment(), 0.5, 1e-12);
+  EXPECT_NEAR(orientationStats({170 * d, 10 * d}).principalAngleDegrees(), 0.0, 1e-9);  // or 180: the same axis
+}
+
 TEST(OrientationStats, MergeWeightsByCount) {
   const OrientationStats x = orientationStats({0, 0, 0});
   const OrientationStats y = orientationStats({M_PI / 2});
