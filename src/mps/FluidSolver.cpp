@@ -104,6 +104,7 @@ StepOutcome FluidSolver::step(double dt) {
                      : implicitViscosity_.predict(particles_, nb, nu, settings_.gravity, dt);
       ++stats_.implicitViscositySteps;
       stats_.viscosityIterationsTotal += report.iterations;
+      stats_.rigidFibersLastStep = report.rigidFibers;
       if (!report.ok) {
         ++steps_;
         return {false, "step " + std::to_string(steps_) + ": " + report.message};

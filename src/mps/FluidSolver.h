@@ -31,6 +31,7 @@ struct FluidStats {
   long viscosityIterationsTotal = 0;
   long fluidMovedOutOfFibers = 0;  // particle moves by the fiber clearance
   long correctionsLimited = 0;     // pressure corrections cut to pressure.max_correction
+  std::size_t rigidFibersLastStep = 0;  // fibers the last implicit viscous solve held rigid
 };
 
 struct StepOutcome {

@@ -10,8 +10,8 @@ ImplicitViscosity::ImplicitViscosity(const std::string& solver, double tolerance
 void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourhood& nb, double nu,
                                  const Vec2& gravity, double dt) {
   dt_ = dt;
-  assembledFibers_ = fibers_;
-  if (fibers_)
+  assembledFibers_ = fibers_ && !fibers_->empty() ? fibers_ : nullptr;
+  if (assembledFibers_)
     assembleWithFibers(particles, nb, nu, gravity);
   else
     assembleFluid(particles, nb, nu, gravity);

@@ -29,6 +29,7 @@ namespace fibermps {
 
 struct ImplicitViscosityReport {
   long iterations = 0;  // both components
+  std::size_t rigidFibers = 0;  // fibers held rigid in the solve
   bool ok = true;
   std::string message;
 };
@@ -47,9 +48,10 @@ class ImplicitViscosity {
   // assemble, solve, then r* = r^k + dt u*.
   ImplicitViscosityReport predict(ParticleSet& particles, const Neighbourhood& nb, double nu,
                                   const Vec2& gravity, double dt);
-  // Fibers to keep rigid in the solve (nullptr or empty: none); their state is at r^k.
+  // Fibers to keep rigid in the solve (nullptr: none); their state is at r^k. The set may
+  // be empty now and fill later (fibers from the inflow): each assemble() looks again.
   void setFibers(const FiberSet* fibers, double fluidDensity) {
-    fibers_ = fibers && !fibers->empty() ? fibers : nullptr;
+    fibers_ = fibers;
     fluidDensity_ = fluidDensity;
   }
 

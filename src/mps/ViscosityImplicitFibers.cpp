@@ -175,6 +175,7 @@ ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particle
   ImplicitViscosityReport report;
   const SolveReport r = solver_->solve(matrix_, b, x);
   report.iterations = r.iterations;
+  report.rigidFibers = fibers.size();
   if (!r.ok) {
     report.ok = false;
     report.message = "implicit viscosity with rigid fibers: " + r.message;

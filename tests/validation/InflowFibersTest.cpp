@@ -1,6 +1,6 @@
 // Fibers entering with the resin (scene/InflowFibers.h) on the straight path's inlet: they
 // come at the scene's fraction of the inserted particles, with the orientation asked for,
-// never overlapping, and join the rigid stage.
+// never overlapping, and join the rigid stage and the rigid viscous solve.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,6 +32,7 @@ struct InflowRun {
   double closest = 1e300;          // fiber axes, in diameters, over all steps
   std::vector<double> entryAngles;  // each fiber's angle on the step it appeared, rad
   bool rigidStage = false;
+  long stepsWithLooseFibers = 0;  // steps whose viscous solve did not hold every fiber rigid
   std::string problem;
 };
 
@@ -57,6 +58,7 @@ InflowRun runInflow(const nlohmann::json& scene, double until) {
       return r;
     }
     time += dt;
+    if (sim.fluid().stats().rigidFibersLastStep != before) ++r.stepsWithLooseFibers;
     for (std::size_t f = before; f < fibers.size(); ++f) r.entryAngles.push_back(fibers.fibers[f].angle);
     for (std::size_t f = 0; f < fibers.size(); ++f)
       for (std::size_t g = f + 1; g < fibers.size(); ++g) {
@@ -77,6 +79,9 @@ TEST(InflowFibers, EnterAtTheirFractionAlongTheFlowAndApart) {
   const InflowRun r = runInflow(straightPathWithFibers(0.1, "flow"), 0.03);
   ASSERT_TRUE(r.problem.empty()) << r.problem;
   EXPECT_TRUE(r.rigidStage);
+  // Fibers that enter later are rigid in the implicit viscous solve too (they were not,
+  // when the solver took its fibers only while the set was still empty).
+  EXPECT_EQ(r.stepsWithLooseFibers, 0);
   std::printf("inflow fibers: %zu fibers of 4 in %ld inserted particles (%.2f %%), closest %.3f diameters\n",
               r.fibers, r.emitted, 400.0 * r.fibers / r.emitted, r.closest);
   // 10 % of the inserted particles, to within the one fiber the last column may owe.
