@@ -30,15 +30,19 @@ void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb)
   }
 }
 
+void StokesPressure::addMovableNeighbours(std::size_t i, double& sum, double& weight) const {
+  for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
+    if (!pairs_[s].movable) continue;
+    sum += pairs_[s].w * q_[pairs_[s].j];
+    weight += pairs_[s].w;
+  }
+}
+
 void StokesPressure::extendToWalls(const ParticleSet& p) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (isMovable(p.kind[i])) continue;
     double sum = 0.0, weight = 0.0;
-    for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
-      if (!pairs_[s].movable) continue;
-      sum += pairs_[s].w * q_[pairs_[s].j];
-      weight += pairs_[s].w;
-    }
+    addMovableNeighbours(i, sum, weight);
     q_[i] = weight > 0.0 ? sum / weight : 0.0;
   }
 }
@@ -86,11 +90,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
     for (std::size_t i = 0; i < n; ++i) {
       if (!solving(i)) continue;
       double sum = q_[i], weight = 1.0;
-      for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
-        if (!pairs_[s].movable) continue;
-        sum += pairs_[s].w * q_[pairs_[s].j];
-        weight += pairs_[s].w;
-      }
+      addMovableNeighbours(i, sum, weight);
       average_[i] = sum / weight;
     }
     q_.swap(average_);

@@ -66,6 +66,8 @@ class StokesPressure {
 
   void collectPairs(const ParticleSet& particles, const Neighbourhood& nb);
   void extendToWalls(const ParticleSet& particles);
+  // Adds w_ij Q_j and w_ij over the movable neighbours j of i.
+  void addMovableNeighbours(std::size_t i, double& sum, double& weight) const;
 };
 
 }  // namespace fibermps
