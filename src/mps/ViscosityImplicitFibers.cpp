@@ -27,7 +27,7 @@ struct EndPoint {
 
 void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const Neighbourhood& nb, double nu,
                                            const Vec2& gravity) {
-  const FiberSet& fibers = *fibers_;
+  const FiberSet& fibers = *assembledFibers_;  // non-empty: assemble() checked it
   const int n = static_cast<int>(particles.size());
   const int fiberCount = static_cast<int>(fibers.size());
   unknownOf_.assign(n, -1);
