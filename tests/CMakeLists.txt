@@ -57,6 +57,8 @@ endfunction()
 fibermps_bench(bench_straight_path bench/StraightPathBench.cpp)
 fibermps_bench(bench_fibers bench/FiberBench.cpp)
 fibermps_bench(bench_t_bifurcation bench/TBifurcationBench.cpp)
+fibermps_bench(bench_kernels bench/KernelsBench.cpp)
+target_link_libraries(bench_kernels PRIVATE benchmark::benchmark)
 fibermps_test(straight_path_test LABEL validation TIMEOUT 600
   SOURCES validation/StraightPathTest.cpp LIBS fibermps_app_lib)
 fibermps_test(inflow_fibers_test LABEL validation TIMEOUT 300
