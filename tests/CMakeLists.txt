@@ -14,7 +14,9 @@ function(fibermps_test name)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
-  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT}
+  # ctest runs tests side by side (-j2): one thread each, or their OpenMP threads would
+  # outnumber the cores and wait for each other at every barrier (ctest: 165 s -> 742 s).
+  gtest_discover_tests(${name} PROPERTIES LABELS ${T_LABEL} TIMEOUT ${T_TIMEOUT} ENVIRONMENT OMP_NUM_THREADS=1
                        DISCOVERY_TIMEOUT 30)
 endfunction()
 
@@ -67,6 +69,8 @@ fibermps_test(skin_core_test LABEL validation TIMEOUT 900
   SOURCES validation/SkinCoreTest.cpp LIBS fibermps_app_lib)
 fibermps_test(t_bifurcation_test LABEL validation TIMEOUT 600
   SOURCES validation/TBifurcationTest.cpp LIBS fibermps_app_lib)
+fibermps_test(threads_test LABEL validation TIMEOUT 300
+  SOURCES validation/ThreadsTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fill_test LABEL validation TIMEOUT 300
   SOURCES validation/FillTest.cpp LIBS fibermps_app_lib)
 fibermps_test(ensemble_test LABEL validation TIMEOUT 300

@@ -11,6 +11,10 @@ endmacro()
 find_package(Eigen3 3.4 QUIET NO_MODULE)
 fibermps_require(Eigen3_FOUND "Eigen 3.4" libeigen3-dev)
 
+# GCC's OpenMP (libgomp, installed with g++): the per-particle loops (core/Parallel.h).
+find_package(OpenMP QUIET COMPONENTS CXX)
+fibermps_require(OpenMP_CXX_FOUND "OpenMP for C++" g++)
+
 find_package(CHOLMOD QUIET)                      # third_party_cmake/FindCHOLMOD.cmake
 fibermps_require(CHOLMOD_FOUND "SuiteSparse CHOLMOD" libsuitesparse-dev)
 

@@ -133,6 +133,8 @@ int runEnsemble(const EnsembleOptions& options) {
   const int jobs = options.jobs > 0 ? options.jobs
                                     : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
                                                       cluster.localSize());
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / cluster.localSize());
+  const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
 
   std::vector<std::string> runDirs;
@@ -149,8 +151,9 @@ int runEnsemble(const EnsembleOptions& options) {
       }
   };
   if (root)
-    std::printf("ensemble: %d runs of %s, seeds %ld-%ld, %d at a time%s, into %s\n", options.runs,
-                options.scenePath.c_str(), seed0, seed0 + options.runs - 1, jobs,
+    std::printf("ensemble: %d runs of %s, seeds %ld-%ld, %d at a time (%d thread%s each)%s, into %s\n",
+                options.runs, options.scenePath.c_str(), seed0, seed0 + options.runs - 1, jobs, threads,
+                threads == 1 ? "" : "s",
                 cluster.size() > 1 ? (" on each of " + std::to_string(cluster.size()) + " MPI ranks").c_str() : "",
                 dir.c_str());
   std::fflush(stdout);
@@ -160,8 +163,9 @@ int runEnsemble(const EnsembleOptions& options) {
     const long seed = seed0 + r;
     const std::filesystem::path runDir = dir / ("seed_" + std::to_string(seed));
     runDirs.push_back(runDir.string());
-    std::vector<std::string> args = {self, "run", options.scenePath, "--quiet", "--out", runDir.string(),
-                                     "--set", "seed=" + std::to_string(seed)};
+    std::vector<std::string> args = {self,     "run",  options.scenePath,         "--quiet",
+                                     "--out",  runDir.string(), "--threads", std::to_string(threads),
+                                     "--set",  "seed=" + std::to_string(seed)};
     for (const std::string& o : options.overrides) {
       args.push_back("--set");
       args.push_back(o);

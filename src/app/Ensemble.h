@@ -13,6 +13,7 @@ struct EnsembleOptions {
   std::vector<std::string> overrides;
   int runs = 1;
   int jobs = 0;          // 0: the number of cores
+  int threads = 0;       // per run; 0: the cores shared between the jobs
   long seed0 = -1;       // -1: the scene's seed
   std::string outputDir; // default out/<scene name>_ensemble
 };

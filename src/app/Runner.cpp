@@ -1,5 +1,7 @@
 #include "app/Runner.h"
 
+#include "core/Parallel.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -12,6 +14,7 @@
 #include "app/ProgressLine.h"
 #include "app/Simulation.h"
 #include "core/Kernel.h"
+#include "core/Parallel.h"
 #include "analysis/FillMonitor.h"
 #include "analysis/LineProbe.h"
 #include "analysis/OrientationPlot.h"
@@ -197,6 +200,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     summary.viscosityIterationsMean =
         stats.implicitViscositySteps ? double(stats.viscosityIterationsTotal) / stats.implicitViscositySteps : 0.0;
     summary.peakMemoryMiB = peakMemoryMiB();
+    summary.threads = threadCount();
     summary.wallSeconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     if (!writeFileAtomically((dir / "summary.json").string(), summaryToJson(summary)) && code == 0)

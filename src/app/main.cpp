@@ -10,6 +10,7 @@
 
 #include "app/Ensemble.h"
 #include "app/Runner.h"
+#include "core/Parallel.h"
 #include "scene/SceneLoader.h"
 
 namespace {
@@ -17,9 +18,10 @@ namespace {
 constexpr int kExitInvalid = 2;
 
 const char* kUsage =
-    "usage: fibermps run SCENE.json [--out DIR] [--set path=value ...] [--quiet]\n"
+    "usage: fibermps run SCENE.json [--out DIR] [--set path=value ...] [--threads T] [--quiet]\n"
     "       fibermps check SCENE.json [--set path=value ...] [--print-scene]\n"
-    "       fibermps ensemble SCENE.json --runs N [--jobs J] [--seed0 S] [--out DIR] [--set ...]\n"
+    "       fibermps ensemble SCENE.json --runs N [--jobs J] [--threads T] [--seed0 S] [--out DIR]\n"
+    "                [--set ...]\n"
     "       fibermps merge RUN_DIR... [--out FILE]\n"
     "       fibermps --help | --version\n"
     "\n"
@@ -32,6 +34,8 @@ const char* kUsage =
     "          merge their orientation statistics into DIR/orientation.csv\n"
     "  merge   merge RUN_DIR/orientation.csv of runs made elsewhere into FILE\n"
     "          (default orientation_merged.csv) and print the table\n"
+    "  --threads  threads for the per-particle loops of a run (default: every core;\n"
+    "          ensemble: the cores shared between the jobs); results do not depend on it\n"
     "  --set   override one scene value before validation, e.g. --set time.end=0.5\n"
     "          or --set geometry.fluid_blocks.0.velocity=[1,0]\n"
     "\n"
@@ -47,6 +51,7 @@ struct Arguments {
   std::string command, scenePath, outputDir;
   std::vector<std::string> overrides;
   bool quiet = false, printScene = false;
+  int threads = 0;  // 0: every core
 };
 
 }  // namespace
@@ -98,6 +103,9 @@ int main(int argc, char** argv) {
       } else if (arg == "--jobs") {
         if (!count(k, "--jobs", 1, v)) return usageError("--jobs needs a whole number >= 1");
         e.jobs = static_cast<int>(v);
+      } else if (arg == "--threads") {
+        if (!count(k, "--threads", 1, v)) return usageError("--threads needs a whole number >= 1");
+        e.threads = static_cast<int>(v);
       } else if (arg == "--seed0") {
         if (!count(k, "--seed0", 0, v)) return usageError("--seed0 needs a whole number >= 0");
         e.seed0 = v;
@@ -136,6 +144,12 @@ int main(int argc, char** argv) {
       const std::string* v = value("--set");
       if (!v) return usageError("--set needs path=value");
       a.overrides.push_back(*v);
+    } else if (arg == "--threads" && a.command == "run") {
+      const std::string* v = value("--threads");
+      char* end = nullptr;
+      const long n = v ? std::strtol(v->c_str(), &end, 10) : 0;
+      if (!v || v->empty() || *end != '\0' || n < 1) return usageError("--threads needs a whole number >= 1");
+      a.threads = static_cast<int>(n);
     } else if (arg == "--quiet" && a.command == "run") {
       a.quiet = true;
     } else if (arg == "--print-scene" && a.command == "check") {
@@ -164,6 +178,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  setThreadCount(a.threads);
   RunOptions options;
   options.outputDir = a.outputDir.empty() ? (std::filesystem::path("out") / loaded.scene.name).string()
                                           : a.outputDir;

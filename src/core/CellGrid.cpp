@@ -66,14 +66,12 @@ void CellGrid::neighbourCells(int axis, int c, int out[3], int& count) const {
 }
 
 void CellGrid::findNeighbours(const std::vector<Vec2>& position, const Domain& domain,
-                              double radius, NeighbourList& out) const {
+                              double radius, NeighbourList& out) {
   const int n = static_cast<int>(position.size());
   const double r2 = radius * radius;
   const bool anyPeriodic = periodic_[0] || periodic_[1];
-  out.offset.assign(n + 1, 0);
   out.index.clear();
-  out.index.reserve(static_cast<std::size_t>(n) * 16);
-  for (int i = 0; i < n; ++i) {
+  appendRows(n, buffers_, out.index, &out.offset, [&](int i, std::vector<int>& row) {
     const int ci = particleCell_[i];
     int xs[3], ys[3], nxs, nys;
     neighbourCells(0, ci % cells_[0], xs, nxs);
@@ -86,12 +84,11 @@ void CellGrid::findNeighbours(const std::vector<Vec2>& position, const Domain& d
           if (j == i) continue;
           Vec2 d = position[j] - position[i];
           if (anyPeriodic) d = domain.minimumImage(d);
-          if (d.squaredNorm() < r2) out.index.push_back(j);
+          if (d.squaredNorm() < r2) row.push_back(j);
         }
       }
     }
-    out.offset[i + 1] = static_cast<int>(out.index.size());
-  }
+  });
 }
 
 }  // namespace fibermps

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/Domain.h"
+#include "core/Parallel.h"
 #include "core/Vec2.h"
 
 namespace fibermps {
@@ -22,7 +23,7 @@ class CellGrid {
  public:
   void build(const std::vector<Vec2>& position, const Domain& domain, double cellSize);
   void findNeighbours(const std::vector<Vec2>& position, const Domain& domain, double radius,
-                      NeighbourList& out) const;
+                      NeighbourList& out);
   // A permutation that lists particles cell by cell (for cache-friendly order).
   const std::vector<int>& particlesByCell() const { return sortedParticle_; }
 
@@ -37,6 +38,7 @@ class CellGrid {
   std::vector<int> cellStart_;       // cells_[0]*cells_[1] + 1 entries
   std::vector<int> sortedParticle_;  // particles grouped by cell
   std::vector<int> particleCell_;
+  RowBuffers<int> buffers_;  // findNeighbours' per-thread rows
 };
 
 }  // namespace fibermps

@@ -12,6 +12,7 @@ int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
   int collisions = 0;
   velocityChange.assign(n, Vec2::Zero());
   // Jacobi style (changes from the velocities before the guard): independent of order.
+#pragma omp parallel for schedule(static) reduction(+ : collisions)
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double r2, double) {
@@ -26,6 +27,7 @@ int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
       ++collisions;
     });
   }
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     particles.velocity[i] += velocityChange[i];

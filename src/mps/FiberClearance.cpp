@@ -10,6 +10,7 @@ int keepFluidOutOfFibers(ParticleSet& particles, const Neighbourhood& nb, double
   const auto fiber = [&](int j) { return particles.kind[j] == ParticleKind::Fiber; };
   move.assign(n, Vec2::Zero());
   int moved = 0;
+#pragma omp parallel for schedule(static) reduction(+ : moved)
   for (int i = 0; i < n; ++i) {
     if (particles.kind[i] != ParticleKind::Fluid) continue;
     bool close = false;
@@ -21,6 +22,7 @@ int keepFluidOutOfFibers(ParticleSet& particles, const Neighbourhood& nb, double
     });
     moved += close;
   }
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     particles.position[i] += move[i];
     nb.domain.wrap(particles.position[i]);

@@ -29,6 +29,7 @@ int detectFreeSurface(ParticleSet& particles, const Neighbourhood& nb,
   const double countLimit = criteria.neighbourRatio * nb.kernel.neighbours0;
   const double depletedLimit = criteria.betaDepleted * nb.kernel.n0;
   int surface = 0;
+#pragma omp parallel for schedule(static) reduction(+ : surface)
   for (int i = 0; i < n; ++i) {
     bool onSurface = particles.kind[i] != ParticleKind::DummyWall && particles.pnd[i] < pndLimit &&
                      neighbourCount[i] < countLimit;
@@ -41,14 +42,16 @@ int detectFreeSurface(ParticleSet& particles, const Neighbourhood& nb,
 }
 
 void markPressureCarriers(ParticleSet& particles, const Neighbourhood& nb) {
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+  const int n = static_cast<int>(particles.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
     const ParticleKind kind = particles.kind[i];
     if (kind != ParticleKind::Wall) {
       particles.carriesPressure[i] = kind != ParticleKind::DummyWall;
       continue;
     }
     bool nearFluid = false;
-    forEachNeighbour(nb, static_cast<int>(i), [&](int j) { return isMovable(particles.kind[j]); },
+    forEachNeighbour(nb, i, [&](int j) { return isMovable(particles.kind[j]); },
                      [&](int, const Vec2&, double, double) { nearFluid = true; });
     particles.carriesPressure[i] = nearFluid;
   }

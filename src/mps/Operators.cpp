@@ -6,6 +6,7 @@ void numberDensity(const Neighbourhood& nb, std::vector<double>& pnd, std::vecto
   const int n = static_cast<int>(nb.position.size());
   pnd.assign(n, 0.0);
   count.assign(n, 0);
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     double sum = 0.0;
     int c = 0;

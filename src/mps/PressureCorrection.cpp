@@ -9,6 +9,7 @@ void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
   const int n = static_cast<int>(particles.size());
   const auto carriesPressure = [&](int j) { return particles.carriesPressure[j] != 0; };
   out.assign(n, Vec2::Zero());
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     double minimum = particles.pressure[i];
@@ -23,8 +24,10 @@ int correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
                                 const SolverSettings& settings, double dt, std::vector<Vec2>& acceleration) {
   pressureAcceleration(particles, nb, settings, acceleration);
   const double limit = settings.pressure.maxCorrection * nb.kernel.l0;
+  const int n = static_cast<int>(particles.size());
   int limited = 0;
-  for (std::size_t i = 0; i < particles.size(); ++i) {
+#pragma omp parallel for schedule(static) reduction(+ : limited)
+  for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     const double shift = dt * dt * acceleration[i].norm();
     if (limit > 0.0 && shift > limit) {

@@ -23,7 +23,7 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
   system.triplets.clear();
   system.rhs.resize(m);
   system.solution.resize(m);
-  for (int row = 0; row < m; ++row) {
+  appendRows(m, system.rowBuffers, system.triplets, nullptr, [&](int row, std::vector<Eigen::Triplet<double>>& out) {
     const int i = system.particleOfUnknown[row];
     double diagonal = compressibilityDiagonal, divergenceSum = 0.0;
     // One pass: the Laplacian over the pressure carriers, the divergence (the model of
@@ -34,16 +34,16 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
       const double a = laplaceCoefficient * w;
       diagonal += a;
       const int col = system.unknownOfParticle[j];
-      if (col >= 0) system.triplets.emplace_back(row, col, -a);
+      if (col >= 0) out.emplace_back(row, col, -a);
     });
-    system.triplets.emplace_back(row, row, diagonal);
+    out.emplace_back(row, row, diagonal);
 
     const double compression = (particles.pnd[i] - k.n0) / k.n0;
     const double divergence = (Kernel::dim / k.n0) * divergenceSum;
     system.rhs[row] = settings.pndRelaxation * density / (dt * dt) * compression -
                       (mixed ? density / dt * divergence : 0.0);
     system.solution[row] = particles.pressure[i];
-  }
+  });
   system.matrix.resize(m, m);
   system.matrix.setFromTriplets(system.triplets.begin(), system.triplets.end());
 }

@@ -12,6 +12,7 @@
 
 #include <Eigen/Sparse>
 
+#include "core/Parallel.h"
 #include "core/ParticleSet.h"
 #include "mps/LinearSolver.h"
 #include "mps/Operators.h"
@@ -26,6 +27,7 @@ struct PressureSystem {
   std::vector<int> particleOfUnknown;
   std::vector<int> unknownOfParticle;    // -1 for particles that are not unknowns
   std::vector<Eigen::Triplet<double>> triplets;
+  RowBuffers<Eigen::Triplet<double>> rowBuffers;  // the assembly's per-thread rows
 };
 
 inline bool isPressureUnknown(const ParticleSet& p, int i) {

@@ -20,18 +20,16 @@ void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb)
   // iteration: found once, without the neighbour list's skin.
   const std::size_t n = p.size();
   const double scale = Kernel::dim / nb.kernel.n0;
-  pairStart_.assign(n + 1, 0);
   pairs_.clear();
-  for (std::size_t i = 0; i < n; ++i) {
-    forEachNeighbour(nb, static_cast<int>(i), AllNeighbours{}, [&](int j, const Vec2& r, double r2, double w) {
-      pairs_.push_back({j, isMovable(p.kind[j]), w, Vec2((scale * w / r2) * r)});
+  appendRows(static_cast<int>(n), rowBuffers_, pairs_, &pairStart_, [&](int i, std::vector<Pair>& row) {
+    forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double r2, double w) {
+      row.push_back({j, isMovable(p.kind[j]), w, Vec2((scale * w / r2) * r)});
     });
-    pairStart_[i + 1] = pairs_.size();
-  }
+  });
 }
 
 void StokesPressure::addMovableNeighbours(std::size_t i, double& sum, double& weight) const {
-  for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
+  for (int s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
     if (!pairs_[s].movable) continue;
     sum += pairs_[s].w * q_[pairs_[s].j];
     weight += pairs_[s].w;
@@ -39,7 +37,9 @@ void StokesPressure::addMovableNeighbours(std::size_t i, double& sum, double& we
 }
 
 void StokesPressure::extendToWalls(const ParticleSet& p) {
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const int n = static_cast<int>(p.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
     if (isMovable(p.kind[i])) continue;
     double sum = 0.0, weight = 0.0;
     addMovableNeighbours(i, sum, weight);
@@ -51,6 +51,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
                                                 ImplicitViscosity& viscosity, double nu, double mu,
                                                 double density, const Vec2& gravity, double dt) {
   const std::size_t n = p.size();
+  const int count = static_cast<int>(n);
   q_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) q_[i] = at(p, i);
   startPosition_ = p.position;
@@ -65,10 +66,11 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   long iterations = 0;
   for (int m = 0;; ++m) {
     extendToWalls(p);
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < count; ++i) {
       if (!isMovable(p.kind[i])) continue;
       Vec2 gradient = Vec2::Zero();
-      for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+      for (int s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
         gradient += (q_[pairs_[s].j] - q_[i]) * pairs_[s].g;
       force_[i] = (-1.0 / density) * gradient;
     }
@@ -76,18 +78,20 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
     iterations += report.iterations;
     if (!report.ok || m == settings_.iterations) break;
     const double step = settings_.relaxation * mu;
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < count; ++i) {
       if (!solving(i)) {
         if (isMovable(p.kind[i])) q_[i] = 0.0;
         continue;
       }
       double divergence = 0.0;
-      for (std::size_t s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
+      for (int s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
         divergence += (p.velocity[pairs_[s].j] - p.velocity[i]).dot(pairs_[s].g);
       q_[i] -= step * divergence;
     }
     average_ = q_;
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel for schedule(static)
+    for (int i = 0; i < count; ++i) {
       if (!solving(i)) continue;
       double sum = q_[i], weight = 1.0;
       addMovableNeighbours(i, sum, weight);

@@ -25,6 +25,7 @@
 // runs; on the straight path at l0 = 0.125 mm 0.8 diverges and 0.5 runs.
 #include <vector>
 
+#include "core/Parallel.h"
 #include "core/ParticleSet.h"
 #include "mps/Operators.h"
 #include "mps/ViscosityImplicit.h"
@@ -62,7 +63,8 @@ class StokesPressure {
     Vec2 g;  // d/n0 w r / |r|^2: grad and div of Eq. 3 are sums of g times differences
   };
   std::vector<Pair> pairs_;               // within re, grouped by particle
-  std::vector<std::size_t> pairStart_;    // pairs of i: [pairStart_[i], pairStart_[i + 1])
+  std::vector<int> pairStart_;            // pairs of i: [pairStart_[i], pairStart_[i + 1])
+  RowBuffers<Pair> rowBuffers_;           // collectPairs' per-thread rows
 
   void collectPairs(const ParticleSet& particles, const Neighbourhood& nb);
   void extendToWalls(const ParticleSet& particles);

@@ -44,7 +44,7 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
   const double c = dt_ * nu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
   for (Eigen::VectorXd* v : {&rhs_[0], &rhs_[1], &solution_[0], &solution_[1]}) v->resize(m);
   triplets_.clear();
-  for (int row = 0; row < m; ++row) {
+  appendRows(m, rowBuffers_, triplets_, nullptr, [&](int row, std::vector<Eigen::Triplet<double>>& out) {
     const int i = particleOf_[row];
     double diagonal = 1.0;
     Vec2 rhs = particles.velocity[i] + dt_ * gravity;
@@ -52,19 +52,19 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
       const int col = unknownOf_[j];
       if (col >= 0) {
         diagonal += c * w;
-        triplets_.emplace_back(row, col, -c * w);
+        out.emplace_back(row, col, -c * w);
       } else {  // wall: prescribed velocity, extrapolated for no-slip at its surface
         const double a = c * w * noSlipFactor(particles, j, r, nb.kernel.l0);
         diagonal += a;
         rhs += a * particles.velocity[j];
       }
     });
-    triplets_.emplace_back(row, row, diagonal);
+    out.emplace_back(row, row, diagonal);
     rhs_[0][row] = rhs.x();
     rhs_[1][row] = rhs.y();
     solution_[0][row] = particles.velocity[i].x();
     solution_[1][row] = particles.velocity[i].y();
-  }
+  });
   matrix_.resize(m, m);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
 }
@@ -83,6 +83,7 @@ ImplicitViscosityReport ImplicitViscosity::solveFluid(ParticleSet& particles, co
       report.message = "implicit viscosity: " + r.message;
     }
   }
+#pragma omp parallel for schedule(static)
   for (int row = 0; row < m; ++row)
     particles.velocity[particleOf_[row]] = Vec2(solution_[0][row], solution_[1][row]);
   return report;

@@ -16,11 +16,13 @@
 // compared with a neighbour's velocity at the neighbour's place (not at the fiber particle's
 // centre), so rigid motion of fiber and fluid together costs nothing and the shear of the
 // fluid beside a fiber has a lever arm and turns it (a line of centres has none).
+#include <array>
 #include <vector>
 
 #include <Eigen/Sparse>
 
 #include "core/FiberSet.h"
+#include "core/Parallel.h"
 #include "core/ParticleSet.h"
 #include "mps/LinearSolver.h"
 #include "mps/Operators.h"
@@ -70,6 +72,8 @@ class ImplicitViscosity {
   std::unique_ptr<LinearSolver> solver_;
   std::vector<int> unknownOf_, particleOf_;
   std::vector<Eigen::Triplet<double>> triplets_;
+  RowBuffers<Eigen::Triplet<double>> rowBuffers_;  // the assembly's per-thread rows
+  std::vector<std::array<double, 3>> fiberWallRight_;  // per fiber particle, see assembleWithFibers
   SparseMatrix matrix_;
   // Without fibers: one system per component. With fibers: one system of all unknowns
   // in rhs_[0] / solution_[0].

@@ -103,18 +103,19 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     x[base + 1] = fiber.velocity.y();
     x[base + 2] = fiber.angularVelocity;
   }
-  // Pair terms: each pair once (from its lower index, or from the movable side of a wall).
-  const auto addSquare = [&](const Row& row, double weight) {
+  // Pair terms: each pair once (from its lower index, or from the movable side of a wall),
+  // gathered in parallel in particle order. A wall's velocity goes to the right-hand side
+  // of i's own unknowns: its fluid rows directly, its fiber's rows through fiberWallRight_
+  // (the particles of one fiber may be in different threads' blocks).
+  using Triplet = Eigen::Triplet<double>;
+  const auto addSquare = [](const Row& row, double weight, std::vector<Triplet>& out) {
     for (int p = 0; p < 2; ++p)
       for (int q = 0; q < 2; ++q)
-        if (row.col[p] >= 0 && row.col[q] >= 0) triplets_.emplace_back(row.col[p], row.col[q], weight * row.coef[p] * row.coef[q]);
+        if (row.col[p] >= 0 && row.col[q] >= 0) out.emplace_back(row.col[p], row.col[q], weight * row.coef[p] * row.coef[q]);
   };
-  const auto addRight = [&](const Row& row, double value) {
-    for (int p = 0; p < 2; ++p)
-      if (row.col[p] >= 0) b[row.col[p]] += value * row.coef[p];
-  };
-  for (int i = 0; i < n; ++i) {
-    if (!isMovable(particles.kind[i])) continue;
+  fiberWallRight_.assign(n, {0.0, 0.0, 0.0});
+  appendRows(n, rowBuffers_, triplets_, nullptr, [&](int i, std::vector<Triplet>& out) {
+    if (!isMovable(particles.kind[i])) return;
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double, double w) {
       const bool wall = !isMovable(particles.kind[j]);
       if (!wall && j < i) return;
@@ -123,10 +124,18 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
       if (weight == 0.0) return;
       const EndPoint a = endPoint(i, r);
       if (wall) {
-        addSquare(a.x, weight);
-        addSquare(a.y, weight);
-        addRight(a.x, weight * particles.velocity[j].x());
-        addRight(a.y, weight * particles.velocity[j].y());
+        addSquare(a.x, weight, out);
+        addSquare(a.y, weight, out);
+        const Vec2 right = weight * particles.velocity[j];  // times a's coefficients
+        if (particles.kind[i] == ParticleKind::Fluid) {
+          b[a.x.col[0]] += right.x();
+          b[a.y.col[0]] += right.y();
+        } else {
+          std::array<double, 3>& f = fiberWallRight_[i];
+          f[0] += right.x();
+          f[1] += right.y();
+          f[2] += right.x() * a.x.coef[1] + right.y() * a.y.coef[1];
+        }
         return;
       }
       const EndPoint e = endPoint(j, Vec2(-r));
@@ -138,9 +147,14 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
         std::array<double, 4> coef{ri.coef[0], ri.coef[1], -rj.coef[0], -rj.coef[1]};
         for (int p = 0; p < 4; ++p)
           for (int q = 0; q < 4; ++q)
-            if (col[p] >= 0 && col[q] >= 0) triplets_.emplace_back(col[p], col[q], weight * coef[p] * coef[q]);
+            if (col[p] >= 0 && col[q] >= 0) out.emplace_back(col[p], col[q], weight * coef[p] * coef[q]);
       }
     });
+  });
+  for (int i = 0; i < n; ++i) {
+    if (particles.kind[i] != ParticleKind::Fiber) continue;
+    const int base = fiberBase + 3 * particles.fiberId[i];
+    for (int k = 0; k < 3; ++k) b[base + k] += fiberWallRight_[i][k];
   }
   matrix_.resize(size, size);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
@@ -180,6 +194,7 @@ ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particle
     report.ok = false;
     report.message = "implicit viscosity with rigid fibers: " + r.message;
   }
+#pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     if (particles.kind[i] == ParticleKind::Fluid) {

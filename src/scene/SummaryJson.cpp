@@ -19,6 +19,7 @@ std::string summaryToJson(const RunSummary& s) {
   j["simulated_time"] = s.simulatedTime;
   j["end_time"] = s.endTime;
   j["wall_seconds"] = s.wallSeconds;
+  j["threads"] = s.threads;
   j["steps_per_second"] = s.wallSeconds > 0 ? s.steps / s.wallSeconds : 0.0;
   j["stages"] = s.stages;
   nlohmann::ordered_json stages;

@@ -1,0 +1,62 @@
+#pragma once
+// Threads for the per-particle loops (OpenMP, the only place that includes omp.h). A run's
+// results do not depend on the thread count: each parallel loop writes only its own
+// particle's entries, and anything gathered from many particles (matrix entries, neighbour
+// lists) is concatenated in particle order, exactly as a serial loop would leave it.
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+namespace fibermps {
+
+// n <= 0: every core (OpenMP's default). The count holds for the whole process.
+void setThreadCount(int n);
+int threadCount();
+// The calling thread's number inside a parallel region (0 outside).
+int threadNumber();
+
+// Rows 0..n-1 produced in parallel, each thread a contiguous block, appended to out in row
+// order: out ends as a serial loop calling row(i, out) for i = 0, 1, ... would leave it.
+// row(i, buffer) pushes row i's items onto buffer and touches nothing shared. With
+// rowEnd, (*rowEnd)[i + 1] is out's size after row i ((*rowEnd)[0] its size before).
+template <class T>
+struct RowBuffers {
+  std::vector<std::vector<T>> perThread;
+};
+
+template <class T, class Row>
+void appendRows(int n, RowBuffers<T>& buffers, std::vector<T>& out, std::vector<int>* rowEnd, Row&& row) {
+  const int threads = threadCount();
+  buffers.perThread.resize(threads);
+  std::vector<std::size_t> start(threads + 1, 0);
+  const std::size_t base = out.size();
+  if (rowEnd) {
+    rowEnd->resize(static_cast<std::size_t>(n) + 1);
+    (*rowEnd)[0] = static_cast<int>(base);
+  }
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = threadNumber();
+    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+    std::vector<T>& mine = buffers.perThread[t];
+    mine.clear();
+    for (int i = lo; i < hi; ++i) {
+      row(i, mine);
+      if (rowEnd) (*rowEnd)[i + 1] = static_cast<int>(mine.size());
+    }
+    start[t + 1] = mine.size();
+#pragma omp barrier
+#pragma omp single
+    {
+      start[0] = base;
+      for (int k = 0; k < threads; ++k) start[k + 1] += start[k];
+      out.resize(start[threads]);
+    }
+    std::copy(mine.begin(), mine.end(), out.begin() + static_cast<std::ptrdiff_t>(start[t]));
+    if (rowEnd)
+      for (int i = lo; i < hi; ++i) (*rowEnd)[i + 1] += static_cast<int>(start[t]);
+  }
+}
+
+}  // namespace fibermps
