@@ -59,6 +59,7 @@ endfunction()
 fibermps_bench(bench_straight_path bench/StraightPathBench.cpp)
 fibermps_bench(bench_fibers bench/FiberBench.cpp)
 fibermps_bench(bench_t_bifurcation bench/TBifurcationBench.cpp)
+fibermps_bench(bench_stability bench/StabilityBench.cpp)
 fibermps_bench(bench_kernels bench/KernelsBench.cpp)
 target_link_libraries(bench_kernels PRIVATE benchmark::benchmark)
 fibermps_test(straight_path_test LABEL validation TIMEOUT 600
@@ -69,6 +70,8 @@ fibermps_test(skin_core_test LABEL validation TIMEOUT 900
   SOURCES validation/SkinCoreTest.cpp LIBS fibermps_app_lib)
 fibermps_test(t_bifurcation_test LABEL validation TIMEOUT 600
   SOURCES validation/TBifurcationTest.cpp LIBS fibermps_app_lib)
+fibermps_test(stability_test LABEL validation TIMEOUT 300
+  SOURCES validation/StabilityTest.cpp LIBS fibermps_scene)
 fibermps_test(threads_test LABEL validation TIMEOUT 300
   SOURCES validation/ThreadsTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fill_test LABEL validation TIMEOUT 300

@@ -67,6 +67,8 @@ std::string describeScene(const LoadedScene& loaded) {
       << " l0, n0 = " << k.n0 << ", lambda = " << k.lambda / (s.spacing * s.spacing) << " l0^2). "
       << "Time 0 to " << s.solver.time.end << " s with dt = min(Courant " << s.solver.time.courant
       << " x l0 / u_max, ";
+  const double gravity = gravityTimeStepLimit(s.solver, k);
+  if (std::isfinite(gravity)) out << "gravity limit " << gravity << " s, ";
   if (scheme == "explicit" && std::isfinite(viscous)) out << "explicit viscous limit " << viscous << " s, ";
   out << "dt_max " << s.solver.time.dtMax << " s)";
   if (std::isfinite(viscous))

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 #include "mps/CollisionGuard.h"
@@ -79,6 +80,20 @@ bool FluidSolver::updateNumberDensity(std::string& problem) {
 }
 
 StepOutcome FluidSolver::step(double dt) {
+  {
+    // A caller's dt above the stable limit would throw particles through each other: the
+    // step is refused before anything moves (the runner never asks for one).
+    const TimeStepChoice stable = stableTimeStep(particles_, kernel_, settings_);
+    if (!(dt > 0.0) || dt > stable.dt * (1.0 + 1e-9)) {
+      std::ostringstream out;
+      out << "step " << steps_ + 1 << ": dt = " << dt << " s refused, nothing moved: ";
+      if (dt > 0.0)
+        out << "above the stable limit " << stable.dt << " s (" << stable.limitedBy << ")";
+      else
+        out << "it must be > 0";
+      return {false, out.str()};
+    }
+  }
   const Neighbourhood nb{particles_.position, neighbours_, kernel_, domain_};
   const double density = settings_.fluid.density;
   const bool implicitStep = !usesExplicitViscosity(settings_, kernel_, dt);

@@ -12,6 +12,12 @@ double viscousTimeStepLimit(const SolverSettings& settings, const Kernel& kernel
   return settings.time.diffusionNumber * kernel.l0 * kernel.l0 / nu;
 }
 
+double gravityTimeStepLimit(const SolverSettings& settings, const Kernel& kernel) {
+  const double g = settings.gravity.norm();
+  if (g <= 0.0) return std::numeric_limits<double>::infinity();
+  return 0.25 * settings.time.courant * std::sqrt(kernel.l0 / g);
+}
+
 bool usesExplicitViscosity(const SolverSettings& settings, const Kernel& kernel, double dt) {
   const std::string& scheme = settings.fluid.viscosityScheme;
   if (scheme == "explicit") return true;
@@ -26,24 +32,32 @@ double maxMovableSpeed(const ParticleSet& particles) {
   return std::sqrt(max2);
 }
 
+TimeStepChoice stableTimeStep(const ParticleSet& particles, const Kernel& kernel, const SolverSettings& settings) {
+  TimeStepChoice choice;
+  choice.dt = std::numeric_limits<double>::infinity();
+  choice.limitedBy = "nothing";
+  const auto limit = [&](double dt, const char* by) {
+    if (dt < choice.dt) {
+      choice.dt = dt;
+      choice.limitedBy = by;
+    }
+  };
+  const double speed = maxMovableSpeed(particles);
+  if (speed > 0.0) limit(settings.time.courant * kernel.l0 / speed, "courant");
+  limit(gravityTimeStepLimit(settings, kernel), "gravity");
+  if (settings.fluid.viscosityScheme == "explicit") limit(viscousTimeStepLimit(settings, kernel), "viscous");
+  choice.explicitViscosity = usesExplicitViscosity(settings, kernel, choice.dt);
+  return choice;
+}
+
 TimeStepChoice chooseTimeStep(const ParticleSet& particles, const Kernel& kernel,
                               const SolverSettings& settings) {
-  TimeStepChoice choice;
-  choice.dt = settings.time.dtMax;
-  const double speed = maxMovableSpeed(particles);
-  if (speed > 0.0) {
-    const double courant = settings.time.courant * kernel.l0 / speed;
-    if (courant < choice.dt) {
-      choice.dt = courant;
-      choice.limitedBy = "courant";
-    }
+  TimeStepChoice choice = stableTimeStep(particles, kernel, settings);
+  if (settings.time.dtMax <= choice.dt) {
+    choice.dt = settings.time.dtMax;
+    choice.limitedBy = "dt_max";
   }
   choice.explicitViscosity = usesExplicitViscosity(settings, kernel, choice.dt);
-  const double viscous = viscousTimeStepLimit(settings, kernel);
-  if (settings.fluid.viscosityScheme == "explicit" && viscous < choice.dt) {
-    choice.dt = viscous;
-    choice.limitedBy = "viscous";
-  }
   return choice;
 }
 

@@ -1,0 +1,66 @@
+// Stress tests of the time step: a step asked to take an absurd dt is refused before
+// anything moves, and a tank at rest with an absurd dt_max is held by the gravity limit
+// (from rest the Courant limit sees no speed, so dt_max alone used to set the first step:
+// at 1 s the tank blew up in its third step).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "mps/FluidSolver.h"
+#include "mps/TimeStep.h"
+#include "scene/SceneLoader.h"
+
+namespace fibermps {
+namespace {
+
+LoadedScene hydrostatic(const std::vector<std::string>& overrides = {}) {
+  return loadSceneFile(std::string(FIBERMPS_SCENES_DIR) + "/hydrostatic.json", overrides);
+}
+
+TEST(Stability, AnAbsurdTimeStepIsRefusedAndNothingMoves) {
+  LoadedScene scene = hydrostatic();
+  ASSERT_TRUE(scene.ok());
+  const std::unique_ptr<FluidSolver> solver = makeFluidSolver(scene);
+  ParticleSet& p = scene.geometry.particles;
+  const std::vector<Vec2> before = p.position;
+  for (const double dt : {10.0, 0.0, -1e-3, std::nan("")}) {
+    const StepOutcome outcome = solver->step(dt);
+    EXPECT_FALSE(outcome.ok) << "dt = " << dt;
+    EXPECT_NE(outcome.message.find("refused, nothing moved"), std::string::npos) << outcome.message;
+  }
+  EXPECT_NE(solver->step(10.0).message.find("gravity"), std::string::npos) << "names the limit it broke";
+  EXPECT_EQ(p.position, before);
+  EXPECT_EQ(solver->stepCount(), 0);
+  // The step the policy chooses is taken.
+  EXPECT_TRUE(solver->step(chooseTimeStep(p, solver->kernel(), scene.scene.solver).dt).ok);
+}
+
+TEST(Stability, ATankAtRestWithAnAbsurdDtMaxIsHeldByTheGravityLimit) {
+  LoadedScene scene = hydrostatic({"time.dt_max=1", "time.end=100"});
+  ASSERT_TRUE(scene.ok());
+  const SolverSettings& settings = scene.scene.solver;
+  const std::unique_ptr<FluidSolver> solver = makeFluidSolver(scene);
+  ParticleSet& p = scene.geometry.particles;
+  const double l0 = scene.scene.spacing, g = settings.gravity.norm();
+  ASSERT_EQ(settings.time.dtMax, 1.0);
+  const TimeStepChoice first = chooseTimeStep(p, solver->kernel(), settings);
+  EXPECT_STREQ(first.limitedBy, "gravity");
+  EXPECT_NEAR(first.dt, 0.25 * settings.time.courant * std::sqrt(l0 / g), 1e-15);
+  const std::size_t fluid = p.count(ParticleKind::Fluid);
+  double maxDt = 0.0;
+  for (int s = 0; s < 1000; ++s) {
+    const TimeStepChoice choice = chooseTimeStep(p, solver->kernel(), settings);
+    maxDt = std::max(maxDt, choice.dt);
+    const StepOutcome outcome = solver->step(choice.dt);
+    ASSERT_TRUE(outcome.ok) << outcome.message;
+  }
+  EXPECT_LE(maxDt, first.dt * (1 + 1e-12));
+  EXPECT_EQ(p.count(ParticleKind::Fluid), fluid);
+  EXPECT_LT(solver->stats().maxPndDeviation, 0.5);
+  // Still a tank at rest: no particle moves faster than a fall of 10 l0 would give.
+  EXPECT_LT(maxMovableSpeed(p), std::sqrt(2.0 * g * 10.0 * l0));
+}
+
+}  // namespace
+}  // namespace fibermps
