@@ -28,6 +28,7 @@ struct Watch {
   double closest = 1e300;  // over all pairs and steps, in diameters (l0)
   double maxAbsY = 0.0;    // fiber centres
   long steps = 0;
+  double time = 0.0;       // simulated
   bool finite = true;
   std::string problem;
 };
@@ -47,6 +48,7 @@ Watch watchFibers(LoadedScene& loaded, long steps, const std::function<void(cons
       break;
     }
     time += dt;
+    w.time = time;
     ++w.steps;
     for (std::size_t f = 0; f < fibers.size(); ++f) {
       const Fiber& a = fibers.fibers[f];
@@ -96,9 +98,7 @@ TEST(FiberContact, TwoFibersInShearNeverOverlapAndKeepRotating) {
 // jump (before: 0.938, and a fiber thrown 4 spacings); placement that checks overlap
 // across the seam; no free-surface search in this filled box (spurious surface particles
 // pinned the pressure at 0 beside the rest of the box at MPa, which blew seed 9 up).
-class DensePack : public ::testing::TestWithParam<int> {};
-
-TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
+LoadedScene densePack(int seed, double endTime = 1.0) {
   nlohmann::json j = nlohmann::json::parse(R"({
     "name": "dense_pack",
     "particles": { "spacing": 0.25e-3 },
@@ -117,8 +117,15 @@ TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
     "pressure": { "pnd_relaxation": 0.01 },
     "stability": { "max_pnd_ratio": 3 }
   })");
-  j["seed"] = GetParam();
-  LoadedScene loaded = loadSceneText(j.dump());
+  j["seed"] = seed;
+  j["time"]["end"] = endTime;
+  return loadSceneText(j.dump());
+}
+
+class DensePack : public ::testing::TestWithParam<int> {};
+
+TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
+  LoadedScene loaded = densePack(GetParam());
   ASSERT_TRUE(loaded.ok()) << loaded.errors.front().line();
   const std::size_t count = loaded.geometry.fibers.size();
   ASSERT_EQ(count, 20u);  // 200 particles of box, 40 % of them in fibers of 4
@@ -136,5 +143,24 @@ TEST_P(DensePack, At40PercentInShearStaysApartAndInside) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, DensePack, ::testing::Range(1, 21));
+
+// The stress version (issue 6): one packing for 5000 steps (1.9 s of shear at 100 1/s, a
+// strain of 190), stable (the run's checks, n < 3 n0 among them, hold every step), apart
+// and inside throughout.
+TEST(DensePackStress, At40PercentStaysStableFor5000Steps) {
+  LoadedScene loaded = densePack(1, 10.0);
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().line();
+  double maxPnd = 0.0;
+  const Watch w = watchFibers(loaded, 5000, [&](const Simulation& sim) {
+    maxPnd = std::max(maxPnd, sim.fluid().stats().maxPndDeviation);
+  });
+  ASSERT_TRUE(w.problem.empty()) << w.problem;
+  std::printf("dense pack, 5000 steps (%.3f s): closest %.3f diameters, max |y| %.3f mm, max |n - n0| / n0 %.3f\n",
+              w.time, w.closest, w.maxAbsY * 1e3, maxPnd);
+  EXPECT_EQ(w.steps, 5000);
+  EXPECT_TRUE(w.finite);
+  EXPECT_GE(w.closest, 0.96);  // as for the 2000-step packings above
+  EXPECT_LT(w.maxAbsY, 1.25e-3 - 0.4 * 0.25e-3);
+}
 
 }  // namespace fibermps
