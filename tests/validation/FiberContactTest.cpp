@@ -163,4 +163,49 @@ TEST(DensePackStress, At40PercentStaysStableFor5000Steps) {
   EXPECT_LT(w.maxAbsY, 1.25e-3 - 0.4 * 0.25e-3);
 }
 
+// Aspect ratio 40 in shear (issue 6's stress case), in a box just wide enough for it: a
+// 10 mm fiber standing across an 11 mm gap at 500 1/s turns down through 80 degrees in
+// 1000 steps with its ends within 0.5 mm of the moving plates. The run stays stable, the
+// fiber stays in the plane and between the plates and turns as Eq. 16 says. (The Jeffery scene of this aspect ratio, 57 600 particles, runs for hours.)
+TEST(AspectRatio40Stress, TurnsDownAcrossANarrowGapStably) {
+  LoadedScene loaded = loadSceneText(R"({
+    "name": "aspect40_gap",
+    "particles": { "spacing": 0.25e-3 },
+    "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
+    "fibers": { "density": 2540, "particles_per_fiber": 40,
+                "explicit": [ { "center": [0.125e-3, 0], "angle_deg": 90 } ] },
+    "geometry": {
+      "walls": [
+        { "polyline": [[-8e-3, -5.5e-3], [8e-3, -5.5e-3]], "layers": 3, "side": "right", "velocity": [-2.75, 0] },
+        { "polyline": [[-8e-3, 5.5e-3], [8e-3, 5.5e-3]], "layers": 3, "side": "left", "velocity": [2.75, 0] }
+      ],
+      "fluid_blocks": [ { "box": [[-8e-3, -5.5e-3], [8e-3, 5.5e-3]], "velocity_gradient": [[0, 500], [0, 0]] } ],
+      "periodic": { "x": [-8e-3, 8e-3] }
+    },
+    "pressure": { "pnd_relaxation": 0.01 },
+    "time": { "end": 1.0 }
+  })");
+  ASSERT_TRUE(loaded.ok()) << loaded.errors.front().line();
+  const double start = loaded.geometry.fibers.fibers[0].angle;
+  double end = start, maxOutOfPlane = 0.0;
+  const Watch w = watchFibers(loaded, 1000, [&](const Simulation& sim) {
+    end = sim.fibers().fibers[0].angle;
+    maxOutOfPlane = std::max(maxOutOfPlane, sim.rigid()->stats().maxOutOfPlane);
+  });
+  ASSERT_TRUE(w.problem.empty()) << w.problem;
+  const double turned = (start - end) * 180 / M_PI;
+  std::printf("aspect 40 in an 11 mm gap: %ld steps (%.4f s), turned %.1f degrees, centre |y| %.3f mm\n", w.steps,
+              w.time, turned, w.maxAbsY * 1e3);
+  EXPECT_EQ(w.steps, 1000);
+  EXPECT_TRUE(w.finite);
+  // Eq. 16 from 90 degrees: tan phi = (1/r) tan(pi/2 - gamma_dot r t / (r^2 + 1)), r = 40:
+  // 83.8 degrees turned at the run's end (84.7 measured). 5 degrees is a fifth of what a
+  // fiber that lags the shear by 30 % would miss by.
+  const double r = 40.0, phi = std::atan(std::tan(M_PI / 2 - 500.0 * r * w.time / (r * r + 1)) / r);
+  const double jeffery = 90.0 - phi * 180 / M_PI;
+  EXPECT_NEAR(turned, jeffery, 5.0) << "Eq. 16: " << jeffery;
+  EXPECT_LT(w.maxAbsY, 0.5e-3) << "the centre drifted towards a plate";
+  EXPECT_LT(maxOutOfPlane, 1e-9);
+}
+
 }  // namespace fibermps

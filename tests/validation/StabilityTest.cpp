@@ -1,7 +1,8 @@
 // Stress tests of the time step: a step asked to take an absurd dt is refused before
-// anything moves, and a tank at rest with an absurd dt_max is held by the gravity limit
+// anything moves; a tank at rest with an absurd dt_max is held by the gravity limit
 // (from rest the Courant limit sees no speed, so dt_max alone used to set the first step:
-// at 1 s the tank blew up in its third step).
+// at 1 s the tank blew up in its third step); and the scenes stay stable with a margin
+// below the largest stable Courant number that bench_stability finds by bisection.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "mps/FluidSolver.h"
 #include "mps/TimeStep.h"
 #include "scene/SceneLoader.h"
+#include "support/RunScene.h"
 
 namespace fibermps {
 namespace {
@@ -61,6 +63,37 @@ TEST(Stability, ATankAtRestWithAnAbsurdDtMaxIsHeldByTheGravityLimit) {
   // Still a tank at rest: no particle moves faster than a fall of 10 l0 would give.
   EXPECT_LT(maxMovableSpeed(p), std::sqrt(2.0 * g * 10.0 * l0));
 }
+
+// bench_stability, dt_max lifted to the end time so that Courant sets the step: the dam
+// break to 0.5 s is stable up to 0.594 (unstable at 0.6), the T-bifurcation's inflow to
+// 0.02 s up to 0.838 (unstable at 0.844). Asserted here at about half of each.
+struct CourantCase {
+  const char* scene;
+  const char* end;
+  double courant;
+  double maxPndDeviation;  // bound; measured 0.55 and 0.61 at these Courant numbers
+};
+
+class CourantMargin : public ::testing::TestWithParam<CourantCase> {};
+
+TEST_P(CourantMargin, StableAtAboutHalfTheBisectedLimit) {
+  const CourantCase c = GetParam();
+  std::filesystem::path dir;
+  const RunSummary s = testing::runSceneFile(testing::sceneFile(c.scene),
+                                             {std::string("time.end=") + c.end, std::string("time.dt_max=") + c.end,
+                                              "time.courant=" + std::to_string(c.courant),
+                                              std::string("output.every=") + c.end},
+                                             dir);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  std::printf("%s at Courant %.2f: %ld steps, max |n - n0| / n0 %.3f\n", c.scene, c.courant, s.steps,
+              s.maxPndDeviation);
+  EXPECT_LT(s.maxPndDeviation, c.maxPndDeviation);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, CourantMargin,
+                         ::testing::Values(CourantCase{"dam_break.json", "0.5", 0.3, 0.8},
+                                           CourantCase{"t_bifurcation.json", "0.02", 0.4, 0.9}));
 
 }  // namespace
 }  // namespace fibermps
