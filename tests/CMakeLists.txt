@@ -72,6 +72,8 @@ fibermps_test(t_bifurcation_test LABEL validation TIMEOUT 600
   SOURCES validation/TBifurcationTest.cpp LIBS fibermps_app_lib)
 fibermps_test(stability_test LABEL validation TIMEOUT 300
   SOURCES validation/StabilityTest.cpp LIBS fibermps_app_lib)
+fibermps_test(stages_test LABEL validation TIMEOUT 120
+  SOURCES validation/StagesTest.cpp LIBS fibermps_app_lib)
 fibermps_test(threads_test LABEL validation TIMEOUT 300
   SOURCES validation/ThreadsTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fill_test LABEL validation TIMEOUT 300

@@ -1,0 +1,59 @@
+// A scene pays only for the stages it needs (issue 6): the stage list the summary
+// reports, built from the scene, leaves out the Bullet world without fibers, the
+// free-surface search in a closed periodic box, the emitter without inflow, the fiber
+// clearance without fibers and the wall motion where every wall stands still.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "app/Simulation.h"
+#include "support/RunScene.h"
+
+namespace fibermps {
+namespace {
+
+std::vector<std::string> stagesOf(const std::string& scene) {
+  LoadedScene loaded = loadSceneFile(testing::sceneFile(scene));
+  EXPECT_TRUE(loaded.ok()) << scene;
+  Simulation sim(loaded);
+  return sim.stages();
+}
+
+bool has(const std::vector<std::string>& stages, const std::string& stage) {
+  return std::find(stages.begin(), stages.end(), stage) != stages.end();
+}
+
+TEST(Stages, EachSceneRunsOnlyWhatItNeeds) {
+  const auto dam = stagesOf("dam_break.json");        // free surface, gravity, no fibers, no inflow
+  const auto couette = stagesOf("couette.json");      // closed periodic box, moving plates
+  const auto fibers = stagesOf("two_fibers.json");    // fibers in a closed periodic box
+  const auto mold = stagesOf("t_bifurcation.json");   // inflow with fibers, free surface
+  for (const auto* s : {&dam, &couette, &fibers, &mold})
+    for (const char* always : {"neighbour search", "predictor", "number density", "pressure assemble",
+                               "pressure solve", "correction"})
+      EXPECT_TRUE(has(*s, always)) << always;
+
+  EXPECT_FALSE(has(dam, "rigid"));  // no Bullet world without fibers
+  EXPECT_FALSE(has(dam, "fiber clearance"));
+  EXPECT_FALSE(has(couette, "rigid"));
+  EXPECT_TRUE(has(fibers, "rigid"));
+  EXPECT_TRUE(has(fibers, "fiber clearance"));
+  EXPECT_TRUE(has(mold, "rigid"));  // fibers to come from the inflow
+
+  EXPECT_FALSE(has(couette, "free surface"));  // the fluid fills its closed periodic box
+  EXPECT_FALSE(has(fibers, "free surface"));
+  EXPECT_TRUE(has(dam, "free surface"));
+  EXPECT_TRUE(has(mold, "free surface"));
+
+  EXPECT_FALSE(has(dam, "inflow"));  // no emitter without inflow
+  EXPECT_FALSE(has(couette, "inflow"));
+  EXPECT_TRUE(has(mold, "inflow"));
+
+  EXPECT_FALSE(has(dam, "moving walls"));
+  EXPECT_TRUE(has(mold, "moving walls"));  // the inflow's piston
+}
+
+}  // namespace
+}  // namespace fibermps
