@@ -60,6 +60,7 @@ fibermps_bench(bench_straight_path bench/StraightPathBench.cpp)
 fibermps_bench(bench_fibers bench/FiberBench.cpp)
 fibermps_bench(bench_t_bifurcation bench/TBifurcationBench.cpp)
 fibermps_bench(bench_stability bench/StabilityBench.cpp)
+fibermps_bench(bench_sweep bench/SweepBench.cpp)
 fibermps_bench(bench_kernels bench/KernelsBench.cpp)
 target_link_libraries(bench_kernels PRIVATE benchmark::benchmark)
 fibermps_test(straight_path_test LABEL validation TIMEOUT 600

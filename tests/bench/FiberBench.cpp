@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "analysis/JefferyOrbit.h"
+#include "support/JefferyMetrics.h"
 #include "support/RunScene.h"
 
 namespace {
@@ -25,17 +26,10 @@ void jeffery(int n) {
   std::filesystem::path dir;
   const RunSummary s =
       testing::runSceneFile(testing::sceneFile("jeffery_ar" + std::to_string(n) + ".json"), {}, dir);
-  const testing::Csv csv = testing::readCsv(dir / "jeffery.csv");
-  const auto t = csv.column("time"), phi = csv.column("angle_deg_0");
-  const double quarter = 0.25 * 2 * M_PI * (n + 1.0 / n) / kShear;
-  double sum = 0.0;
-  long count = 0;
-  for (std::size_t k = 0; k < t.size() && phi[k] >= 0 && t[k] <= quarter; ++k, ++count)
-    sum += std::pow(phi[k] - jefferyAngle(n, kShear, M_PI / 2, t[k]) * 180 / M_PI, 2);
   const double period = s.jefferyPeriods.empty() ? 0.0 : s.jefferyPeriods[0];
   const double nominal = 2 * M_PI * (n + 1.0 / n) / kShear;
   std::printf("%6d %8ld %10.1f %10.2f %10.4f %8.2f %12.1f%%  %s\n", n, s.steps, s.wallSeconds,
-              std::sqrt(sum / std::max(count, 1L)), period, effectiveAspectRatio(kShear, period),
+              testing::jefferyQuarterRms(dir, n, kShear), period, effectiveAspectRatio(kShear, period),
               100 * (period - nominal) / nominal, s.status.c_str());
   std::filesystem::remove_all(dir);
 }

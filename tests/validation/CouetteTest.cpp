@@ -1,6 +1,6 @@
 // Couette flow in a periodic channel, plates at y = 0 and H moving at -V and +V.
 // Steady at 200 Pa s: linear profile. Start-up at a lower viscosity: the series solution
-// (from rest, see startupExact), with implicit and
+// (from rest, see support/CouetteMetrics.h), with implicit and
 // with explicit viscosity, and the two schemes agree.
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/CouetteMetrics.h"
 #include "support/RunScene.h"
 
 namespace fibermps {
@@ -18,29 +19,16 @@ using testing::readCsv;
 using testing::runSceneFile;
 using testing::sceneFile;
 
-constexpr double H = 5e-3, V = 0.05;
+constexpr double H = testing::kCouetteHeight, V = testing::kCouettePlateSpeed;
+using testing::couetteStartupExact;
 
-// From rest between plates at -V and +V: the steady line plus the decay of the initial
-// deviation V (1 - 2y/H), whose sine series has only even terms, 4V/(n pi).
-double startupExact(double y, double t, double nu) {
-  double u = -V + 2 * V * y / H;
-  for (int n = 2; n < 400; n += 2)
-    u += 4 * V / (n * M_PI) * std::sin(n * M_PI * y / H) * std::exp(-n * n * M_PI * M_PI * nu * t / (H * H));
-  return u;
-}
-
-// RMS over the probe bins of (u_x - exact) / V.
+// RMS over the 20 probe bins of (u_x - exact) / V; every bin must hold samples.
 template <class Exact>
 double profileError(const std::filesystem::path& csv, Exact exact) {
-  const testing::Csv c = readCsv(csv);
-  const auto y = c.column("y"), u = c.column("velocity_x"), n = c.column("samples");
-  EXPECT_EQ(y.size(), 20u);
-  double sum = 0.0;
-  for (std::size_t k = 0; k < y.size(); ++k) {
-    EXPECT_GT(n[k], 0) << "empty bin at y = " << y[k];
-    sum += std::pow((u[k] - exact(y[k])) / V, 2);
-  }
-  return std::sqrt(sum / y.size());
+  const testing::ProfileError e = testing::couetteProfileError(csv, exact);
+  EXPECT_EQ(e.bins, 20u);
+  EXPECT_EQ(e.emptyBins, 0u);
+  return e.rms;
 }
 
 }  // namespace
@@ -96,7 +84,7 @@ TEST_P(CouetteStartup, FollowsSeriesSolution) {
          "time.end=" + std::to_string(t), "analysis.probes.0.window=" + w},
         dir);
     ASSERT_EQ(s.status, "ok") << s.message;
-    const double error = profileError(dir / "probe_profile.csv", [&](double y) { return startupExact(y, t, nu); });
+    const double error = profileError(dir / "probe_profile.csv", [&](double y) { return couetteStartupExact(y, t, nu); });
     std::printf("couette start-up, %s, t = %.3f s: L2 error %.3f %% of V (%ld steps)\n", GetParam(), t,
                 100 * error, s.steps);
     EXPECT_GE(s.steps, 50);
