@@ -83,5 +83,46 @@ TEST(Hydrostatic, PressureIsRhoGDepthAndSurfaceStays) {
   EXPECT_LT(worstInterior, 0.20 * rho * g * H);
 }
 
+// The long stress run (issue 6): 1e5 steps (100 s at dt 1e-3) of the same tank at
+// l0 = 10 mm (300 fluid particles, so that it fits in the test budget, 90 s): no particle
+// lost, no particle thrown out, the surface where it settled, the number density bounded.
+// Not asserted, printed: the tank does not come to rest. Over the last 1000 steps the RMS
+// particle speed is 0.065 m/s (5 % of sqrt(g H)) and the largest 0.24 m/s: particle-scale
+// sloshing that the water's viscosity does not damp (scenes/README.md, "Known problems").
+TEST(Hydrostatic, StaysPutFor100000Steps) {
+  LoadedScene scene = loadSceneFile(std::string(FIBERMPS_SCENES_DIR) + "/hydrostatic.json",
+                                    {"particles.spacing=0.01", "time.end=1000"});
+  ASSERT_TRUE(scene.ok());
+  ParticleSet& p = scene.geometry.particles;
+  const SolverSettings& settings = scene.scene.solver;
+  const double H = 0.15;
+  const std::size_t fluidCount = p.count(ParticleKind::Fluid);
+  const std::unique_ptr<FluidSolver> solver = makeFluidSolver(scene);
+  const int settle = 500, steps = 100000;
+  double surfaceAtSettle = 0.0, lateSpeed = 0.0, lateRms = 0.0, highest = 0.0;
+  for (int s = 1; s <= steps; ++s) {
+    const StepOutcome outcome = solver->step(chooseTimeStep(p, solver->kernel(), settings).dt);
+    ASSERT_TRUE(outcome.ok) << outcome.message;
+    if (s == settle) surfaceAtSettle = surfaceHeight(p, H / 2);
+    if (s > steps - 1000) {
+      lateSpeed = std::max(lateSpeed, maxMovableSpeed(p));
+      double sum2 = 0.0;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (p.kind[i] == ParticleKind::Fluid) sum2 += p.velocity[i].squaredNorm();
+      lateRms = std::max(lateRms, std::sqrt(sum2 / fluidCount));
+    }
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.kind[i] == ParticleKind::Fluid) highest = std::max(highest, p.position[i].y());
+  const double drift = std::abs(surfaceHeight(p, H / 2) - surfaceAtSettle);
+  std::printf("hydrostatic, 1e5 steps at l0 = 10 mm: surface drift %.3f %% of H, highest particle %.4f m, "
+              "max |n - n0|/n0 %.3f; over the last 1000 steps: max speed %.4f m/s, RMS speed %.4f m/s\n",
+              100 * drift / H, highest, solver->stats().maxPndDeviation, lateSpeed, lateRms);
+  EXPECT_EQ(p.count(ParticleKind::Fluid), fluidCount);
+  EXPECT_LT(drift, 0.01 * H);
+  EXPECT_LT(highest, H + 0.05) << "a particle thrown out of the surface";
+  EXPECT_LT(solver->stats().maxPndDeviation, 0.5);
+}
+
 }  // namespace
 }  // namespace fibermps

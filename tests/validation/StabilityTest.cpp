@@ -93,7 +93,11 @@ TEST_P(CourantMargin, StableAtAboutHalfTheBisectedLimit) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, CourantMargin,
                          ::testing::Values(CourantCase{"dam_break.json", "0.5", 0.3, 0.8},
-                                           CourantCase{"t_bifurcation.json", "0.02", 0.4, 0.9}));
+                                           CourantCase{"t_bifurcation.json", "0.02", 0.4, 0.9}),
+                         [](const ::testing::TestParamInfo<CourantCase>& info) {
+                           const std::string scene = info.param.scene;
+                           return scene.substr(0, scene.find('.'));
+                         });
 
 }  // namespace
 }  // namespace fibermps
