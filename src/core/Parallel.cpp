@@ -35,4 +35,12 @@ int threadNumber() {
 #endif
 }
 
+int teamSize() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
 }  // namespace fibermps

@@ -12,8 +12,10 @@ namespace fibermps {
 // n <= 0: every core (OpenMP's default). The count holds for the whole process.
 void setThreadCount(int n);
 int threadCount();
-// The calling thread's number inside a parallel region (0 outside).
+// The calling thread's number inside a parallel region (0 outside), and the size of its
+// team (1 outside; OpenMP may give a region fewer threads than asked for).
 int threadNumber();
+int teamSize();
 
 // Rows 0..n-1 produced in parallel, each thread a contiguous block, appended to out in row
 // order: out ends as a serial loop calling row(i, out) for i = 0, 1, ... would leave it.
@@ -36,9 +38,9 @@ void appendRows(int n, RowBuffers<T>& buffers, std::vector<T>& out, std::vector<
   }
 #pragma omp parallel num_threads(threads)
   {
-    const int t = threadNumber();
-    const int lo = static_cast<int>(static_cast<long>(n) * t / threads);
-    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / threads);
+    const int t = threadNumber(), team = teamSize();
+    const int lo = static_cast<int>(static_cast<long>(n) * t / team);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
     std::vector<T>& mine = buffers.perThread[t];
     mine.clear();
     for (int i = lo; i < hi; ++i) {
@@ -50,8 +52,8 @@ void appendRows(int n, RowBuffers<T>& buffers, std::vector<T>& out, std::vector<
 #pragma omp single
     {
       start[0] = base;
-      for (int k = 0; k < threads; ++k) start[k + 1] += start[k];
-      out.resize(start[threads]);
+      for (int k = 0; k < team; ++k) start[k + 1] += start[k];
+      out.resize(start[team]);
     }
     std::copy(mine.begin(), mine.end(), out.begin() + static_cast<std::ptrdiff_t>(start[t]));
     if (rowEnd)
