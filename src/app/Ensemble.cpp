@@ -130,10 +130,8 @@ int runEnsemble(const EnsembleOptions& options) {
   std::filesystem::create_directories(dir);
   const long seed0 = options.seed0 >= 0 ? options.seed0 : static_cast<long>(loaded.scene.seed);
   // Ranks on one machine share its cores.
-  const int jobs = options.jobs > 0 ? options.jobs
-                                    : std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
-                                                      cluster.localSize());
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / cluster.localSize());
+  const int jobs = options.jobs > 0 ? options.jobs : cores;
   const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
 
