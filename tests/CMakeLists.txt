@@ -77,6 +77,8 @@ fibermps_test(stages_test LABEL validation TIMEOUT 120
   SOURCES validation/StagesTest.cpp LIBS fibermps_app_lib)
 fibermps_test(threads_test LABEL validation TIMEOUT 300
   SOURCES validation/ThreadsTest.cpp LIBS fibermps_app_lib)
+fibermps_test(checkpoint_test LABEL validation TIMEOUT 300
+  SOURCES validation/CheckpointTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fill_test LABEL validation TIMEOUT 300
   SOURCES validation/FillTest.cpp LIBS fibermps_app_lib)
 fibermps_test(ensemble_test LABEL validation TIMEOUT 300

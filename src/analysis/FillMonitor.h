@@ -11,6 +11,7 @@
 
 #include "core/Domain.h"
 #include "core/ParticleSet.h"
+#include "core/StateStream.h"
 
 namespace fibermps {
 
@@ -35,6 +36,18 @@ class FillMonitor {
   // Event name and time, -1 for events not (yet) seen, in the scene's order.
   std::vector<std::pair<std::string, double>> eventTimes() const;
   double fullAt() const { return fullAt_; }  // -1 until full
+  // The events seen so far, for checkpoints.
+  void saveState(StateWriter& out) const {
+    out.tag("fill monitor");
+    out.putList(times_);
+    out.put(fullAt_);
+  }
+  void loadState(StateReader& in) {
+    in.expectTag("fill monitor");
+    in.getList(times_);
+    in.get(fullAt_);
+    if (times_.size() != spec_.events.size()) throw StateError("checkpoint: its scene has other fill events");
+  }
 
  private:
   bool boxFull(const ParticleSet& particles, const FillEventSpec& e) const;

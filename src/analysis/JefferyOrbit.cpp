@@ -131,4 +131,18 @@ std::string JefferyTracker::svg() const {
   return out.str();
 }
 
+
+void JefferyTracker::saveState(StateWriter& out) const {
+  out.tag("jeffery");
+  out.putList(times_);
+  for (const std::vector<double>& sample : angles_) out.putList(sample);
+}
+
+void JefferyTracker::loadState(StateReader& in) {
+  in.expectTag("jeffery");
+  in.getList(times_);
+  angles_.resize(times_.size());
+  for (std::vector<double>& sample : angles_) in.getList(sample);
+}
+
 }  // namespace fibermps

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/FiberSet.h"
+#include "core/StateStream.h"
 
 namespace fibermps {
 
@@ -27,6 +28,9 @@ class JefferyTracker {
   // Angle against time for each fiber, Eq. 16 with the nominal r = N and with r_e.
   std::string svg() const;
   std::size_t samples() const { return times_.size(); }
+  // The angle history, for checkpoints.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
  private:
   double shearRate_;

@@ -68,4 +68,26 @@ std::string LineProbe::csv() const {
   return out.str();
 }
 
+
+void LineProbe::saveState(StateWriter& out) const {
+  out.tag("probe");
+  out.putList(weight_);
+  out.putList(velocitySum_);
+  out.putList(pressureSum_);
+  out.putList(count_);
+  out.put(weightSum_);
+}
+
+void LineProbe::loadState(StateReader& in) {
+  in.expectTag("probe");
+  const std::size_t bins = weight_.size();
+  in.getList(weight_);
+  in.getList(velocitySum_);
+  in.getList(pressureSum_);
+  in.getList(count_);
+  in.get(weightSum_);
+  if (weight_.size() != bins || velocitySum_.size() != bins || pressureSum_.size() != bins || count_.size() != bins)
+    throw StateError("checkpoint: probe \"" + spec_.name + "\" has another number of bins");
+}
+
 }  // namespace fibermps

@@ -8,6 +8,7 @@
 
 #include "core/Domain.h"
 #include "core/ParticleSet.h"
+#include "core/StateStream.h"
 
 namespace fibermps {
 
@@ -37,6 +38,9 @@ class LineProbe {
   };
   std::vector<Bin> result() const;  // bins without samples have samples == 0
   std::string csv() const;
+  // The sums so far, for checkpoints.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
  private:
   LineProbeSpec spec_;

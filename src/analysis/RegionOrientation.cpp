@@ -118,4 +118,35 @@ std::vector<RegionSample> mergeRuns(const std::vector<std::vector<RegionSample>>
   return merged;
 }
 
+
+void saveSamples(StateWriter& out, const std::vector<RegionSample>& samples) {
+  out.tag("orientation samples");
+  out.put<std::uint64_t>(samples.size());
+  for (const RegionSample& s : samples) {
+    out.put(s.time);
+    out.putText(s.region);
+    out.putList(s.stats.counts);
+    out.put(s.stats.binDegrees);
+    out.put(s.stats.a11);
+    out.put(s.stats.a12);
+    out.put(s.stats.a22);
+    out.put(s.stats.total);
+  }
+}
+
+void loadSamples(StateReader& in, std::vector<RegionSample>& samples) {
+  in.expectTag("orientation samples");
+  samples.resize(in.get<std::uint64_t>());
+  for (RegionSample& s : samples) {
+    in.get(s.time);
+    in.getText(s.region);
+    in.getList(s.stats.counts);
+    in.get(s.stats.binDegrees);
+    in.get(s.stats.a11);
+    in.get(s.stats.a12);
+    in.get(s.stats.a22);
+    in.get(s.stats.total);
+  }
+}
+
 }  // namespace fibermps

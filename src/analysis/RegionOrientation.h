@@ -8,6 +8,7 @@
 
 #include "analysis/OrientationStats.h"
 #include "core/FiberSet.h"
+#include "core/StateStream.h"
 
 namespace fibermps {
 
@@ -22,6 +23,10 @@ struct RegionSample {
   std::string region;
   OrientationStats stats;
 };
+
+// Samples taken so far, for checkpoints.
+void saveSamples(StateWriter& out, const std::vector<RegionSample>& samples);
+void loadSamples(StateReader& in, std::vector<RegionSample>& samples);
 
 // One sample per region of the fibers now.
 std::vector<RegionSample> sampleRegions(const FiberSet& fibers, const std::vector<OrientationRegion>& regions,

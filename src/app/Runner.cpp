@@ -1,7 +1,5 @@
 #include "app/Runner.h"
 
-#include "core/Parallel.h"
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -20,6 +18,7 @@
 #include "analysis/OrientationPlot.h"
 #include "analysis/RegionOrientation.h"
 #include "io/AtomicFile.h"
+#include "io/CheckpointFile.h"
 #include "io/FiberFrameWriter.h"
 #include "io/FrameWriter.h"
 #include "analysis/JefferyOrbit.h"
@@ -96,7 +95,12 @@ std::string describeScene(const LoadedScene& loaded) {
   return out.str();
 }
 
-int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary) {
+namespace {
+
+constexpr const char* kCheckpointTag = "fibermps checkpoint";
+
+// resume: the checkpoint's state after its scene, or nullptr for a run from the start.
+int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary, StateReader* resume) {
   const auto wallStart = std::chrono::steady_clock::now();
   Scene& scene = loaded.scene;
   ParticleSet& particles = loaded.geometry.particles;
@@ -144,6 +148,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
   std::unique_ptr<FillMonitor> fill;
   if (scene.fill.any()) fill = std::make_unique<FillMonitor>(scene.fill, loaded.geometry.domain, scene.spacing);
 
+  double wallBefore = 0.0;  // wall time of the processes before a resume
   const auto finish = [&](const std::string& status, const std::string& message, int code) {
     summary.message = message;
     if (fill) {
@@ -204,25 +209,104 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     summary.peakMemoryMiB = peakMemoryMiB();
     summary.threads = threadCount();
     summary.wallSeconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+        wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
     if (!writeFileAtomically((dir / "summary.json").string(), summaryToJson(summary)) && code == 0)
       return 1;
     return code;
   };
 
+  const double end = scene.solver.time.end;
+  const double every = scene.output.every;
+  const double eps = 1e-12 * std::max(1.0, end);
+  double time = 0.0;
+  long frameIndex = 0;
+  double lastFrameTime = -1.0;
+  double checkpointEvery = options.checkpointEvery;
+  long checkpointIndex = 0;  // checkpoints due so far, at (k + 1) x checkpointEvery
+  summary.checkpointEvery = checkpointEvery;
+
+  std::error_code dirError;
+  std::filesystem::create_directories(dir, dirError);
+  std::unique_ptr<FrameWriter> frames;
+  std::unique_ptr<FiberFrameWriter> fiberFrames;
   try {
-    std::filesystem::create_directories(dir);
-    removeStaleFrames(dir);
-    FrameWriter frames(dir.string(), scene.output.fields);
-    std::unique_ptr<FiberFrameWriter> fiberFrames;
+    frames = std::make_unique<FrameWriter>(dir.string(), scene.output.fields);
     if (simulation.rigid()) fiberFrames = std::make_unique<FiberFrameWriter>(dir.string());
-    double lastFrameTime = -1.0;
+  } catch (const std::exception& e) {
+    return finish("error", e.what(), 1);
+  }
+
+  // Everything the loop carries from step to step; a checkpoint holds it (and the scene).
+  const auto saveRun = [&](StateWriter& out) {
+    out.tag(kCheckpointTag);
+    out.putText(scene.resolvedJson);
+    out.put(checkpointEvery);
+    out.tag("run");
+    out.put(time);
+    out.put(frameIndex);
+    out.put(lastFrameTime);
+    out.put(checkpointIndex);
+    out.put<std::uint64_t>(nextOrientation);
+    out.put(summary.wallSeconds);
+    frames->saveState(out);
+    if (fiberFrames) fiberFrames->saveState(out);
+    saveSamples(out, orientationSamples);
+    if (jeffery) jeffery->saveState(out);
+    for (const LineProbe& probe : probes) probe.saveState(out);
+    if (fill) fill->saveState(out);
+    simulation.saveState(out);
+  };
+  if (resume) {  // the scene and the checkpoint's schedule were read by resumeRun
+    try {
+      StateReader& in = *resume;
+      in.expectTag("run");
+      in.get(time);
+      in.get(frameIndex);
+      in.get(lastFrameTime);
+      in.get(checkpointIndex);
+      nextOrientation = in.get<std::uint64_t>();
+      in.get(wallBefore);
+      frames->loadState(in);
+      if (fiberFrames) fiberFrames->loadState(in);
+      loadSamples(in, orientationSamples);
+      if (jeffery) jeffery->loadState(in);
+      for (LineProbe& probe : probes) probe.loadState(in);
+      if (fill) fill->loadState(in);
+      simulation.loadState(in);
+      if (!in.atEnd()) throw StateError("checkpoint has " + std::to_string(resume->offset()) +
+                                        " bytes of state and more after them");
+    } catch (const std::exception& e) {
+      summary.status = "invalid";
+      summary.message = e.what();
+      summary.exitCode = 2;
+      return 2;  // before anything is written: the run's files stay as they were
+    }
+    summary.resumedFrom = time;
+    summary.simulatedTime = time;
+    summary.framesWritten = frames->framesWritten();
+    summary.wallSeconds = wallBefore;
+  }
+  std::unique_ptr<ProgressLine> progress;
+  const auto writeCheckpoint = [&]() -> bool {
+    ScopedStageTimer t(solver.timers(), "output");
+    summary.wallSeconds =
+        wallBefore + std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart).count();
+    StateWriter out;
+    saveRun(out);
+    if (!writeCheckpointFile(checkpointPath(dir.string()), out.bytes())) return false;
+    ++summary.checkpointsWritten;
+    simulation.checkpointWritten();
+    return true;
+  };
+
+  try {
+    if (!resume) removeStaleFrames(dir);
     const auto writeFrameOf = [&](const ParticleSet& state, const FiberSet& fibers, double time) {
       lastFrameTime = time;
       ScopedStageTimer t(solver.timers(), "output");
-      frames.write(state, time);
+      frames->write(state, time);
       if (fiberFrames) fiberFrames->write(fibers, time);
-      summary.framesWritten = frames.framesWritten();
+      summary.framesWritten = frames->framesWritten();
     };
     const auto writeFrame = [&](double time) { writeFrameOf(particles, simulation.fibers(), time); };
     // The state at the start of the current step: when the step fails it becomes the last
@@ -232,19 +316,21 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
 
-    const double end = scene.solver.time.end;
-    const double every = scene.output.every;
-    const double eps = 1e-12 * std::max(1.0, end);
-    double time = 0.0;
-    long frameIndex = 0;
-    writeFrame(0.0);
-    sampleOrientation(0.0, eps);
-    ProgressLine progress(options.quiet);
+    if (!resume) {
+      writeFrame(0.0);
+      sampleOrientation(0.0, eps);
+    }
+    progress = std::make_unique<ProgressLine>(options.quiet);
     while (time < end - eps) {
       if (interrupted) {
-        progress.finish();
+        progress->finish();
         summary.simulatedTime = time;
-        return finish("interrupted", "stopped by a signal at t = " + std::to_string(time) + " s", 1);
+        std::string message = "stopped by a signal at t = " + std::to_string(time) + " s";
+        if (checkpointEvery > 0) {
+          message += writeCheckpoint() ? "; checkpoint written, `fibermps resume " + dir.string() + "` continues"
+                                       : "; the checkpoint could not be written";
+        }
+        return finish("interrupted", message, 1);
       }
       const double nextFrameTime = std::min(end, (frameIndex + 1) * every);
       double nextEvent = nextFrameTime;
@@ -257,7 +343,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       // Land exactly on the next event; avoid a sliver step just before it.
       if (time + dt > nextEvent - 1e-3 * dt) dt = nextEvent - time;
       if (!(dt >= scene.solver.time.dtMin)) {
-        progress.finish();
+        progress->finish();
         summary.simulatedTime = time;
         return finish("unstable", "time step " + std::to_string(dt) + " s fell below " +
                                       std::to_string(scene.solver.time.dtMin) + " s at t = " +
@@ -267,7 +353,7 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
       if (fiberFrames) fibersBeforeStep = simulation.fibers();
       const StepOutcome outcome = simulation.step(dt);
       if (!outcome.ok) {
-        progress.finish();
+        progress->finish();
         summary.simulatedTime = time;
         if (lastFrameTime < time) writeFrameOf(beforeStep, fibersBeforeStep, time);
         return finish("unstable", outcome.message + " (t = " + std::to_string(time + dt) +
@@ -290,18 +376,68 @@ int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary
         writeFrame(time);
       }
       summary.simulatedTime = time;
-      progress.update(solver.stepCount(), time, end, dt, particles.size());
+      progress->update(solver.stepCount(), time, end, dt, particles.size());
       if (full) {
         if (lastFrameTime < time) writeFrame(time);
-        progress.finish();
+        progress->finish();
         return finish("ok", "the cavity is full at t = " + std::to_string(time) + " s", 0);
       }
+      if (checkpointEvery > 0 && time < end - eps && time >= (checkpointIndex + 1) * checkpointEvery - eps) {
+        while (time >= (checkpointIndex + 1) * checkpointEvery - eps) ++checkpointIndex;
+        if (!writeCheckpoint()) {
+          progress->finish();
+          return finish("error", "cannot write the checkpoint " + checkpointPath(dir.string()), 1);
+        }
+        if (options.stopAfterCheckpoints > 0 && summary.checkpointsWritten >= options.stopAfterCheckpoints) {
+          progress->finish();
+          return finish("interrupted", "stopped after checkpoint " + std::to_string(summary.checkpointsWritten) +
+                                           " at t = " + std::to_string(time) + " s", 1);
+        }
+      }
     }
-    progress.finish();
+    progress->finish();
     return finish("ok", "reached the end time", 0);
   } catch (const std::exception& e) {
     return finish("error", e.what(), 1);
   }
+}
+
+}  // namespace
+
+std::string checkpointPath(const std::string& outputDir) {
+  return (std::filesystem::path(outputDir) / "checkpoint.bin").string();
+}
+
+int runScene(LoadedScene& loaded, const RunOptions& options, RunSummary& summary) {
+  return runFrom(loaded, options, summary, nullptr);
+}
+
+int resumeRun(const RunOptions& options, RunSummary& summary) {
+  const auto refuse = [&](const std::string& message) {
+    summary.status = "invalid";
+    summary.message = message;
+    summary.exitCode = 2;
+    return 2;
+  };
+  std::string payload, problem;
+  const std::string path = checkpointPath(options.outputDir);
+  if (!readCheckpointFile(path, payload, problem)) return refuse(problem);
+  StateReader in(payload);
+  std::string sceneText;
+  RunOptions resumed = options;
+  try {
+    in.expectTag(kCheckpointTag);
+    in.getText(sceneText);
+    in.get(resumed.checkpointEvery);
+  } catch (const StateError& e) {
+    return refuse(path + ": " + e.what());
+  }
+  LoadedScene loaded = loadSceneText(sceneText);
+  if (!loaded.ok())
+    return refuse(path + ": its scene is not valid for this fibermps: " + loaded.errors.front().line());
+  const int code = runFrom(loaded, resumed, summary, &in);
+  if (code == 2) summary.message = path + ": " + summary.message;
+  return code;
 }
 
 }  // namespace fibermps

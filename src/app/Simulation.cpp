@@ -38,4 +38,32 @@ StepOutcome Simulation::step(double dt) {
   return outcome;
 }
 
+
+void Simulation::saveState(StateWriter& out) const {
+  out.tag("simulation");
+  particles_.saveState(out);
+  fibers_.saveState(out);
+  fluid_->saveState(out);
+  out.put<std::uint8_t>(rigid_ ? 1 : 0);
+  out.put<std::uint8_t>(inflowFibers_ ? 1 : 0);
+  if (inflowFibers_) inflowFibers_->saveState(out);
+  if (rigid_) rigid_->saveState(out);
+}
+
+void Simulation::loadState(StateReader& in) {
+  in.expectTag("simulation");
+  particles_.loadState(in);
+  fibers_.loadState(in);
+  fluid_->loadState(in);
+  const bool rigid = in.get<std::uint8_t>() != 0, inflowFibers = in.get<std::uint8_t>() != 0;
+  if (rigid != (rigid_ != nullptr) || inflowFibers != (inflowFibers_ != nullptr))
+    throw StateError("checkpoint: its scene and this one disagree on fibers");
+  if (inflowFibers_) inflowFibers_->loadState(in);
+  if (rigid_) rigid_->loadState(in);
+}
+
+void Simulation::checkpointWritten() {
+  if (rigid_) rigid_->rebuildWorld();
+}
+
 }  // namespace fibermps

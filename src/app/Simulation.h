@@ -26,6 +26,14 @@ class Simulation {
   const FiberSet& fibers() const { return fibers_; }
   const FiberCoupler* rigid() const { return rigid_.get(); }
 
+  // The whole state of the particles, the fibers and every solver, for checkpoints.
+  // loadState expects a Simulation built from the same scene.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
+  // Call after writing a checkpoint: makes this run go on exactly as one resumed from it
+  // (see FiberCoupler::rebuildWorld).
+  void checkpointWritten();
+
  private:
   ParticleSet& particles_;
   FiberSet& fibers_;

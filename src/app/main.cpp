@@ -1,7 +1,9 @@
 // fibermps: the command line. Parses arguments, validates the scene completely before
 // anything is written, then runs it. Exit codes: 0 ok, 1 failure, 2 invalid scene or
 // arguments, 3 the simulation became unstable.
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +21,8 @@ constexpr int kExitInvalid = 2;
 
 const char* kUsage =
     "usage: fibermps run SCENE.json [--out DIR] [--set path=value ...] [--threads T] [--quiet]\n"
+    "                [--checkpoint-every T]\n"
+    "       fibermps resume DIR [--threads T] [--quiet]\n"
     "       fibermps check SCENE.json [--set path=value ...] [--print-scene]\n"
     "       fibermps ensemble SCENE.json --runs N [--jobs J] [--threads T] [--seed0 S] [--out DIR]\n"
     "                [--set ...]\n"
@@ -27,6 +31,10 @@ const char* kUsage =
     "\n"
     "  run     validate the scene, run it, write frames (DIR/frames.pvd), summary.json\n"
     "          DIR defaults to out/<scene name>\n"
+    "  --checkpoint-every  write DIR/checkpoint.bin every T simulated seconds (and when\n"
+    "          stopped by SIGINT or SIGTERM)\n"
+    "  resume  continue the run in DIR from DIR/checkpoint.bin, with its scene and\n"
+    "          schedule, into the same folder\n"
     "  check   validate the scene and describe what would run; --print-scene prints the\n"
     "          scene with every default filled in\n"
     "  ensemble  run seeds S, S+1, ... (S: the scene's seed) J at a time (default: the\n"
@@ -52,7 +60,32 @@ struct Arguments {
   std::vector<std::string> overrides;
   bool quiet = false, printScene = false;
   int threads = 0;  // 0: every core
+  double checkpointEvery = 0.0;
 };
+
+// The line every run and resume prints at its end.
+void printOutcome(const fibermps::RunSummary& summary, const std::string& outputDir, bool quiet, int code) {
+  if (code == 2) {
+    std::fprintf(stderr, "fibermps: %s; nothing was run or written\n", summary.message.c_str());
+    return;
+  }
+  if (quiet && code == 0) return;
+  std::fprintf(code == 0 ? stdout : stderr,
+               "fibermps: %s: %s after %ld steps, t = %.6g s, %.2f s wall (%.0f steps/s); "
+               "results in %s\n",
+               summary.status.c_str(), summary.message.c_str(), summary.steps, summary.simulatedTime,
+               summary.wallSeconds, summary.wallSeconds > 0 ? summary.steps / summary.wallSeconds : 0.0,
+               outputDir.c_str());
+}
+
+// Whole number >= 1 for --threads; false when it is not one.
+bool parseThreads(const std::string* value, int& threads) {
+  char* end = nullptr;
+  const long n = value ? std::strtol(value->c_str(), &end, 10) : 0;
+  if (!value || value->empty() || *end != '\0' || n < 1) return false;
+  threads = static_cast<int>(n);
+  return true;
+}
 
 }  // namespace
 
@@ -126,6 +159,34 @@ int main(int argc, char** argv) {
     if (e.scenePath.empty()) return usageError("missing SCENE.json");
     return runEnsemble(e);
   }
+  if (args[0] == "resume") {
+    std::string dir;
+    int threads = 0;
+    bool quiet = false;
+    for (std::size_t k = 1; k < args.size(); ++k) {
+      if (args[k] == "--threads") {
+        if (!parseThreads(k + 1 < args.size() ? &args[++k] : nullptr, threads))
+          return usageError("--threads needs a whole number >= 1");
+      } else if (args[k] == "--quiet") {
+        quiet = true;
+      } else if (!args[k].empty() && args[k][0] == '-') {
+        return usageError("unknown option \"" + args[k] + "\" for resume");
+      } else if (dir.empty()) {
+        dir = args[k];
+      } else {
+        return usageError("more than one DIR given (\"" + dir + "\", \"" + args[k] + "\")");
+      }
+    }
+    if (dir.empty()) return usageError("resume needs the DIR of a run with a checkpoint");
+    setThreadCount(threads);
+    RunOptions options;
+    options.outputDir = dir;
+    options.quiet = quiet;
+    RunSummary summary;
+    const int code = resumeRun(options, summary);
+    printOutcome(summary, dir, quiet, code);
+    return code;
+  }
   Arguments a;
   a.command = args[0];
   if (a.command != "run" && a.command != "check") return usageError("unknown command \"" + a.command + "\"");
@@ -145,11 +206,14 @@ int main(int argc, char** argv) {
       if (!v) return usageError("--set needs path=value");
       a.overrides.push_back(*v);
     } else if (arg == "--threads" && a.command == "run") {
-      const std::string* v = value("--threads");
+      if (!parseThreads(value("--threads"), a.threads)) return usageError("--threads needs a whole number >= 1");
+    } else if (arg == "--checkpoint-every" && a.command == "run") {
+      const std::string* v = value("--checkpoint-every");
       char* end = nullptr;
-      const long n = v ? std::strtol(v->c_str(), &end, 10) : 0;
-      if (!v || v->empty() || *end != '\0' || n < 1) return usageError("--threads needs a whole number >= 1");
-      a.threads = static_cast<int>(n);
+      const double t = v ? std::strtod(v->c_str(), &end) : 0.0;
+      if (!v || v->empty() || *end != '\0' || !(t > 0.0) || !std::isfinite(t))
+        return usageError("--checkpoint-every needs a time in simulated seconds > 0, e.g. 0.01");
+      a.checkpointEvery = t;
     } else if (arg == "--quiet" && a.command == "run") {
       a.quiet = true;
     } else if (arg == "--print-scene" && a.command == "check") {
@@ -183,16 +247,9 @@ int main(int argc, char** argv) {
   options.outputDir = a.outputDir.empty() ? (std::filesystem::path("out") / loaded.scene.name).string()
                                           : a.outputDir;
   options.quiet = a.quiet;
+  options.checkpointEvery = a.checkpointEvery;
   RunSummary summary;
   const int code = runScene(loaded, options, summary);
-  if (!a.quiet || code != 0) {
-    std::fprintf(code == 0 ? stdout : stderr,
-                 "fibermps: %s: %s after %ld steps, t = %.6g s, %.2f s wall (%.0f steps/s); "
-                 "results in %s\n",
-                 summary.status.c_str(), summary.message.c_str(), summary.steps,
-                 summary.simulatedTime, summary.wallSeconds,
-                 summary.wallSeconds > 0 ? summary.steps / summary.wallSeconds : 0.0,
-                 options.outputDir.c_str());
-  }
+  printOutcome(summary, options.outputDir, a.quiet, code);
   return code;
 }

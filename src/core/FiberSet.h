@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/StateStream.h"
 #include "core/Vec2.h"
 
 namespace fibermps {
@@ -52,6 +53,33 @@ struct FiberSet {
     double sum = 0.0;
     for (int k = 0; k < f.count; ++k) sum += along(f, k) * along(f, k);
     return particleMass() * sum;
+  }
+  // The fibers' state, for checkpoints (the material values come from the scene).
+  void saveState(StateWriter& out) const {
+    out.tag("fibers");
+    out.put<std::uint64_t>(fibers.size());
+    for (const Fiber& f : fibers) {
+      out.put(f.firstId);
+      out.put(f.count);
+      out.put(f.centre);
+      out.put(f.angle);
+      out.put(f.velocity);
+      out.put(f.angularVelocity);
+      out.put(f.contacts);
+    }
+  }
+  void loadState(StateReader& in) {
+    in.expectTag("fibers");
+    fibers.resize(in.get<std::uint64_t>());
+    for (Fiber& f : fibers) {
+      in.get(f.firstId);
+      in.get(f.count);
+      in.get(f.centre);
+      in.get(f.angle);
+      in.get(f.velocity);
+      in.get(f.angularVelocity);
+      in.get(f.contacts);
+    }
   }
 };
 

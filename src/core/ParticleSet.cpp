@@ -84,4 +84,43 @@ void ParticleSet::removeIf(const std::vector<bool>& remove) {
   shrink(wallSlip);
 }
 
+void ParticleSet::saveState(StateWriter& out) const {
+  out.tag("particles");
+  out.putList(position);
+  out.putList(velocity);
+  out.putList(pressure);
+  out.putList(pnd);
+  out.putList(kind);
+  out.putList(fiberId);
+  out.putList(freeSurface);
+  out.putList(carriesPressure);
+  out.putList(id);
+  out.putList(wallNormal);
+  out.putList(wallDepth);
+  out.putList(wallSlip);
+  out.put(nextId);
+}
+
+void ParticleSet::loadState(StateReader& in) {
+  in.expectTag("particles");
+  in.getList(position);
+  in.getList(velocity);
+  in.getList(pressure);
+  in.getList(pnd);
+  in.getList(kind);
+  in.getList(fiberId);
+  in.getList(freeSurface);
+  in.getList(carriesPressure);
+  in.getList(id);
+  in.getList(wallNormal);
+  in.getList(wallDepth);
+  in.getList(wallSlip);
+  in.get(nextId);
+  const std::size_t n = position.size();
+  for (std::size_t size : {velocity.size(), pressure.size(), pnd.size(), kind.size(), fiberId.size(),
+                           freeSurface.size(), carriesPressure.size(), id.size(), wallNormal.size(),
+                           wallDepth.size(), wallSlip.size()})
+    if (size != n) throw StateError("checkpoint: the particle arrays differ in length");
+}
+
 }  // namespace fibermps

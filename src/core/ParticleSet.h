@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/StateStream.h"
 #include "core/Vec2.h"
 
 namespace fibermps {
@@ -49,6 +50,9 @@ struct ParticleSet {
   void reorder(const std::vector<int>& order);
   // Drops the particles for which remove[i] is set; the others keep their ids.
   void removeIf(const std::vector<bool>& remove);
+  // Every array, for checkpoints; loadState throws StateError when they disagree in size.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 };
 
 }  // namespace fibermps

@@ -32,6 +32,9 @@ struct RunSummary {
   long correctionsLimited = 0;   // pressure corrections cut to pressure.max_correction
   double peakMemoryMiB = 0.0;
   long framesWritten = 0;
+  double checkpointEvery = 0.0;   // simulated seconds between checkpoints, 0: none
+  long checkpointsWritten = 0;    // by this process
+  double resumedFrom = -1.0;      // the checkpoint's time when resumed, -1: not resumed
   // Fibers (only present when the scene has them).
   std::size_t fibers = 0;
   int maxFiberContacts = 0;        // most touching contact points at one step

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "core/StateStream.h"
+
 namespace fibermps {
 
 class StageTimers {
@@ -12,6 +14,9 @@ class StageTimers {
   void add(const std::string& stage, double seconds);
   const std::vector<std::pair<std::string, double>>& entries() const { return entries_; }
   bool has(const std::string& stage) const;
+  // The times so far, for checkpoints: a resumed run reports the whole run's stages.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
  private:
   std::vector<std::pair<std::string, double>> entries_;

@@ -1,5 +1,6 @@
 add_library(fibermps_io
   AtomicFile.cpp
+  CheckpointFile.cpp
   FiberFrameWriter.cpp
   FrameWriter.cpp
   VtpSeries.cpp)

@@ -15,6 +15,8 @@ class FiberFrameWriter {
   // Throws std::runtime_error when a file cannot be written.
   void write(const FiberSet& fibers, double time);
   long framesWritten() const { return series_.size(); }
+  void saveState(StateWriter& out) const { series_.saveState(out); }
+  void loadState(StateReader& in) { series_.loadState(in); }
 
  private:
   VtpSeries series_;

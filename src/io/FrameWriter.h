@@ -17,6 +17,8 @@ class FrameWriter {
   // Throws std::runtime_error when a file cannot be written.
   void write(const ParticleSet& particles, double time);
   long framesWritten() const { return series_.size(); }
+  void saveState(StateWriter& out) const { series_.saveState(out); }
+  void loadState(StateReader& in) { series_.loadState(in); }
 
  private:
   VtpSeries series_;

@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "core/StateStream.h"
+
 class vtkPolyData;
 
 namespace fibermps {
@@ -16,6 +18,15 @@ class VtpSeries {
   // Throws std::runtime_error when the collection cannot be written.
   void added(double time);
   long size() const { return static_cast<long>(times_.size()); }
+  // The frames written so far, for checkpoints: a resumed run goes on numbering them.
+  void saveState(StateWriter& out) const {
+    out.tag("series");
+    out.putList(times_);
+  }
+  void loadState(StateReader& in) {
+    in.expectTag("series");
+    in.getList(times_);
+  }
 
  private:
   std::string fileName(long index) const;

@@ -188,4 +188,28 @@ StepOutcome FluidSolver::step(double dt) {
   return {};
 }
 
+
+void FluidSolver::saveState(StateWriter& out) const {
+  out.tag("fluid solver");
+  out.put(steps_);
+  out.put(stats_);
+  timers_.saveState(out);
+  stokesPressure_.saveState(out);
+  wallMotion_.saveState(out);
+  out.put<std::uint8_t>(emitter_ ? 1 : 0);
+  if (emitter_) emitter_->saveState(out);
+}
+
+void FluidSolver::loadState(StateReader& in) {
+  in.expectTag("fluid solver");
+  in.get(steps_);
+  in.get(stats_);
+  timers_.loadState(in);
+  stokesPressure_.loadState(in);
+  wallMotion_.loadState(in);
+  if ((in.get<std::uint8_t>() != 0) != (emitter_ != nullptr))
+    throw StateError("checkpoint: its scene and this one disagree on inflow");
+  if (emitter_) emitter_->loadState(in);
+}
+
 }  // namespace fibermps

@@ -10,6 +10,7 @@
 #include "core/Kernel.h"
 #include "core/ParticleSet.h"
 #include "core/StageTimers.h"
+#include "core/StateStream.h"
 #include "mps/LinearSolver.h"
 #include "mps/PressurePoisson.h"
 #include "mps/Settings.h"
@@ -57,6 +58,10 @@ class FluidSolver {
   InflowEmitter* emitter() { return emitter_.get(); }
   // Fibers to keep rigid inside the implicit viscous solve (the rigid stage runs after
   // step(); see app/Simulation). fibers must outlive the solver.
+  // Everything a step carries to the next besides the particles (step count, Stokes
+  // pressure, piston, moving walls, statistics, stage times), for checkpoints.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
   void setFibers(const FiberSet* fibers) {
     fibers_ = fibers;
     implicitViscosity_.setFibers(fibers, settings_.fluid.density);

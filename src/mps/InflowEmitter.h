@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/ParticleSet.h"
+#include "core/StateStream.h"
 
 namespace fibermps {
 
@@ -24,6 +25,17 @@ class InflowEmitter {
   // Returns the number of particles inserted.
   int apply(ParticleSet& particles, double dt);
   long emitted() const { return emitted_; }
+  // How far the piston has gone since its last step back, for checkpoints.
+  void saveState(StateWriter& out) const {
+    out.tag("inflow");
+    out.put(travelled_);
+    out.put(emitted_);
+  }
+  void loadState(StateReader& in) {
+    in.expectTag("inflow");
+    in.get(travelled_);
+    in.get(emitted_);
+  }
   // Hook for the fiber issue: called with the indices of each inserted column.
   std::function<void(ParticleSet&, const std::vector<int>&)> onColumnInserted;
 

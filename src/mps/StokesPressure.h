@@ -27,6 +27,7 @@
 
 #include "core/Parallel.h"
 #include "core/ParticleSet.h"
+#include "core/StateStream.h"
 #include "mps/Operators.h"
 #include "mps/ViscosityImplicit.h"
 
@@ -50,6 +51,15 @@ class StokesPressure {
   double at(const ParticleSet& particles, std::size_t i) const;
   // The next step's Q starts from this step's whole pressure (particles.pressure, P + Q).
   void carryOver(const ParticleSet& particles);
+  // Q by particle id, for checkpoints (the rest is rebuilt in every step).
+  void saveState(StateWriter& out) const {
+    out.tag("stokes pressure");
+    out.putList(byId_);
+  }
+  void loadState(StateReader& in) {
+    in.expectTag("stokes pressure");
+    in.getList(byId_);
+  }
 
  private:
   StokesPressureSettings settings_;

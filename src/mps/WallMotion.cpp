@@ -52,4 +52,24 @@ void WallMotion::apply(ParticleSet& particles, double dt) {
   }
 }
 
+
+void WallMotion::saveState(StateWriter& out) const {
+  out.tag("wall motion");
+  out.put<std::uint64_t>(states_.size());
+  for (const State& s : states_) {
+    out.put(s.velocity);
+    out.put(s.offset);
+  }
+}
+
+void WallMotion::loadState(StateReader& in) {
+  in.expectTag("wall motion");
+  if (in.get<std::uint64_t>() != states_.size())
+    throw StateError("checkpoint: its scene has another number of reciprocating walls");
+  for (State& s : states_) {
+    in.get(s.velocity);
+    in.get(s.offset);
+  }
+}
+
 }  // namespace fibermps

@@ -6,6 +6,7 @@
 
 #include "core/Domain.h"
 #include "core/ParticleSet.h"
+#include "core/StateStream.h"
 
 namespace fibermps {
 
@@ -29,6 +30,9 @@ class WallMotion {
   // Distance from its start of reciprocating wall w, and its velocity now.
   double offset(std::size_t w) const { return states_[w].offset; }
   Vec2 velocity(std::size_t w) const { return states_[w].velocity; }
+  // Where each reciprocating wall is in its stroke, for checkpoints.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
  private:
   struct State {

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <btBulletDynamicsCommon.h>
@@ -238,6 +240,60 @@ double BulletWorld2D::outOfPlaneDrift() const {
                       std::abs(b->getAngularVelocity().x()), std::abs(b->getAngularVelocity().y())});
   }
   return drift;
+}
+
+namespace {
+void putTransform(const btTransform& t, double*& out) {
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) *out++ = t.getBasis()[r][c];
+  for (int k = 0; k < 3; ++k) *out++ = t.getOrigin()[k];
+}
+void putVector(const btVector3& v, double*& out) {
+  for (int k = 0; k < 3; ++k) *out++ = v[k];
+}
+btTransform takeTransform(const double*& in) {
+  btMatrix3x3 basis;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) basis[r][c] = *in++;
+  const btVector3 origin(in[0], in[1], in[2]);
+  in += 3;
+  return btTransform(basis, origin);
+}
+btVector3 takeVector(const double*& in) {
+  const btVector3 v(in[0], in[1], in[2]);
+  in += 3;
+  return v;
+}
+}  // namespace
+
+std::vector<double> BulletWorld2D::bodyStates() const {
+  std::vector<double> states(impl_->bodies.size() * kBodyStateSize);
+  double* out = states.data();
+  for (const auto& b : impl_->bodies) {
+    putTransform(b->getWorldTransform(), out);
+    putTransform(b->getInterpolationWorldTransform(), out);
+    putVector(b->getLinearVelocity(), out);
+    putVector(b->getAngularVelocity(), out);
+    putVector(b->getInterpolationLinearVelocity(), out);
+    putVector(b->getInterpolationAngularVelocity(), out);
+  }
+  return states;
+}
+
+void BulletWorld2D::setBodyStates(const std::vector<double>& states) {
+  if (states.size() != impl_->bodies.size() * kBodyStateSize)
+    throw std::invalid_argument("rigid state for " + std::to_string(states.size() / kBodyStateSize) +
+                                " bodies, the world has " + std::to_string(impl_->bodies.size()));
+  const double* in = states.data();
+  for (auto& b : impl_->bodies) {
+    b->setWorldTransform(takeTransform(in));
+    b->setInterpolationWorldTransform(takeTransform(in));
+    b->setLinearVelocity(takeVector(in));
+    b->setAngularVelocity(takeVector(in));
+    b->setInterpolationLinearVelocity(takeVector(in));
+    b->setInterpolationAngularVelocity(takeVector(in));
+  }
+  impl_->followBodies();
 }
 
 }  // namespace fibermps

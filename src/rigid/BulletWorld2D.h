@@ -54,6 +54,14 @@ class BulletWorld2D {
   void contactCounts(std::vector<int>& counts) const;
   // Largest |z|, |v_z|, |omega_x|, |omega_y| over all bodies (in SI units): should stay 0.
   double outOfPlaneDrift() const;
+  // The rods' exact state as Bullet holds it (transforms and velocities, current and
+  // interpolated; kBodyStateSize values per rod), for checkpoints: a pose in SI units
+  // would not convert back to the same bits.
+  static constexpr int kBodyStateSize = 36;
+  std::vector<double> bodyStates() const;
+  // Puts every rod into a state from bodyStates(); throws std::invalid_argument when the
+  // count does not match.
+  void setBodyStates(const std::vector<double>& states);
 
  private:
   struct Impl;

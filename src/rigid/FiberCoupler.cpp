@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "rigid/BulletWorld2D.h"
 
@@ -11,7 +12,13 @@ constexpr int kSubsteps = 8;
 }
 
 FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls, const Domain& domain)
-    : fibers_(fibers), domain_(domain), world_(std::make_unique<BulletWorld2D>(fibers.spacing)) {
+    : fibers_(fibers), domain_(domain), walls_(walls) {
+  for (int a = 0; a < 2; ++a) imagesPerFiber_ += domain.periodic[a] ? 1 : 0;
+  buildWorld();
+}
+
+void FiberCoupler::buildWorld() {
+  world_ = std::make_unique<BulletWorld2D>(fibers_.spacing);
   // Bullet finds one contact point per capsule pair and step: fibers side by side, pushed
   // together by the fluid every step, scissored into each other by 20 % of a diameter.
   // Substeps find the contact again as the fibers turn (dense pack, one seed: 0.72 -> 0.97
@@ -19,9 +26,8 @@ FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls,
   // >= 0.938 diameters, four let seven reach 0.83-0.94, sixteen were no better (0.922).
   // With the images fixed, eight give seeds 1-40 >= 0.978 (scenes/README.md).
   world_->setSubsteps(kSubsteps);
-  for (int a = 0; a < 2; ++a) imagesPerFiber_ += domain.periodic[a] ? 1 : 0;
   addBodies();
-  for (const WallSlab& w : walls) {
+  for (const WallSlab& w : walls_) {
     // The slab reaches past the ends of its segment where that closes a corner.
     const Vec2 along = (w.b - w.a).normalized();
     const Vec2 centre = 0.5 * (w.a + w.b) + 0.5 * (w.reachB - w.reachA) * along - 0.5 * w.thickness * w.normal;
@@ -131,6 +137,33 @@ void FiberCoupler::apply(ParticleSet& particles, double dt) {
     particles.position[i] = p;
   }
   addBodies();
+}
+
+
+void FiberCoupler::saveState(StateWriter& out) const {
+  out.tag("rigid");
+  out.put(stats_.maxContacts);
+  out.put(stats_.maxOutOfPlane);
+  out.putList(world_->bodyStates());
+}
+
+void FiberCoupler::loadState(StateReader& in) {
+  in.expectTag("rigid");
+  in.get(stats_.maxContacts);
+  in.get(stats_.maxOutOfPlane);
+  std::vector<double> states;
+  in.getList(states);
+  if (states.size() != fibers_.size() * BulletWorld2D::kBodyStateSize)
+    throw StateError("checkpoint: rigid states for " + std::to_string(states.size() / BulletWorld2D::kBodyStateSize) +
+                     " fibers, but it has " + std::to_string(fibers_.size()) + " fibers");
+  buildWorld();
+  world_->setBodyStates(states);
+}
+
+void FiberCoupler::rebuildWorld() {
+  const std::vector<double> states = world_->bodyStates();
+  buildWorld();
+  world_->setBodyStates(states);
 }
 
 }  // namespace fibermps

@@ -12,6 +12,7 @@
 #include "core/Domain.h"
 #include "core/FiberSet.h"
 #include "core/ParticleSet.h"
+#include "core/StateStream.h"
 
 namespace fibermps {
 
@@ -32,7 +33,17 @@ class FiberCoupler {
   void apply(ParticleSet& particles, double dt);
   const RigidStats& stats() const { return stats_; }
 
+  // Checkpoints. Bullet keeps contact caches and pair orders that it cannot export, so a
+  // checkpoint is a point where the Bullet world is rebuilt from the bodies' exact states:
+  // loadState does it in the run that resumes, and rebuildWorld in the run that wrote the
+  // checkpoint, so both go on from the same world.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
+  void rebuildWorld();
+
  private:
+  // A new world with a body for every fiber (at its FiberSet pose) and the wall slabs.
+  void buildWorld();
   // Bodies (and periodic images) for the fibers that have none yet.
   void addBodies();
   // Puts each fiber's images on the far side of the periodic seams.
@@ -40,6 +51,7 @@ class FiberCoupler {
 
   FiberSet& fibers_;
   Domain domain_;
+  std::vector<WallSlab> walls_;
   int imagesPerFiber_ = 0;  // one per periodic axis
   std::unique_ptr<BulletWorld2D> world_;
   std::vector<Vec2> displacementSum_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "scene/FiberPlacement.h"
 
@@ -58,6 +59,27 @@ int InflowFibers::onColumn(ParticleSet& particles, const std::vector<int>& colum
   for (const Fiber& f : made) addFiber(particles, domain_, fibers_, f);
   added_ += static_cast<long>(made.size());
   return static_cast<int>(made.size());
+}
+
+
+void InflowFibers::saveState(StateWriter& out) const {
+  out.tag("inflow fibers");
+  std::ostringstream generator;
+  generator << random_;  // the standard's text form of the engine's whole state
+  out.putText(generator.str());
+  out.put(credit_);
+  out.put(added_);
+}
+
+void InflowFibers::loadState(StateReader& in) {
+  in.expectTag("inflow fibers");
+  std::string text;
+  in.getText(text);
+  std::istringstream generator(text);
+  generator >> random_;
+  if (!generator) throw StateError("checkpoint: the inflow fibers' random generator does not read back");
+  in.get(credit_);
+  in.get(added_);
 }
 
 }  // namespace fibermps

@@ -12,6 +12,7 @@
 #include "core/Domain.h"
 #include "core/FiberSet.h"
 #include "core/ParticleSet.h"
+#include "core/StateStream.h"
 #include "scene/Scene.h"
 
 namespace fibermps {
@@ -22,6 +23,9 @@ class InflowFibers {
   // The indices of a column just inserted by the inflow emitter. Returns fibers added.
   int onColumn(ParticleSet& particles, const std::vector<int>& column);
   long fibersAdded() const { return added_; }
+  // The random generator and the fibers owed, for checkpoints.
+  void saveState(StateWriter& out) const;
+  void loadState(StateReader& in);
 
  private:
   double angleOfNext();

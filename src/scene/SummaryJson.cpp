@@ -33,6 +33,11 @@ std::string summaryToJson(const RunSummary& s) {
   j["pressure_corrections_limited"] = s.correctionsLimited;
   j["max_pnd_deviation"] = s.maxPndDeviation;
   j["frames_written"] = s.framesWritten;
+  if (s.checkpointEvery > 0) {
+    j["checkpoint_every"] = s.checkpointEvery;
+    j["checkpoints_written"] = s.checkpointsWritten;
+  }
+  if (s.resumedFrom >= 0) j["resumed_from"] = s.resumedFrom;
   if (s.fillWatched) {
     const auto timeOrNull = [](double t) { return t < 0 ? nlohmann::ordered_json() : nlohmann::ordered_json(t); };
     nlohmann::ordered_json fill;

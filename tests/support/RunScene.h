@@ -15,8 +15,9 @@ namespace fibermps::testing {
 inline std::string sceneFile(const std::string& name) { return std::string(FIBERMPS_SCENES_DIR) + "/" + name; }
 
 // Runs the scene into a fresh temporary folder; returns the summary. dir receives the folder.
+// options: all but the folder and quiet (checkpoints, for example).
 inline RunSummary runSceneFile(const std::string& scene, const std::vector<std::string>& overrides,
-                               std::filesystem::path& dir) {
+                               std::filesystem::path& dir, RunOptions options = {}) {
   static int counter = 0;
   dir = std::filesystem::temp_directory_path() /
         ("fibermps_run_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
@@ -28,7 +29,6 @@ inline RunSummary runSceneFile(const std::string& scene, const std::vector<std::
     summary.message = loaded.errors.front().line();
     return summary;
   }
-  RunOptions options;
   options.outputDir = dir.string();
   options.quiet = true;
   runScene(loaded, options, summary);

@@ -1,6 +1,7 @@
 // The command line: exit codes, and nothing written for an invalid scene.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -84,4 +85,24 @@ TEST_F(Cli, UnstableRunExitsWith3WithDiagnosisAndLastGoodFrame) {
   EXPECT_NE(read(log).find("exceeds stability.max_pnd_ratio"), std::string::npos) << read(log);
   EXPECT_TRUE(fs::exists(out / "frames/frame_000000.vtp"));
   EXPECT_NE(read(out / "summary.json").find("\"status\": \"unstable\""), std::string::npos);
+}
+
+TEST_F(Cli, CheckpointAndResume) {
+  const fs::path out = dir / "run";
+  const std::string tank = scene(kTank).string();
+  EXPECT_EQ(run("run " + tank + " --out " + out.string() + " --checkpoint-every 0", log), 2);
+  EXPECT_NE(read(log).find("--checkpoint-every needs a time in simulated seconds > 0"), std::string::npos) << read(log);
+  EXPECT_EQ(run("run " + tank + " --out " + out.string() + " --checkpoint-every 0.004 --quiet", log), 0) << read(log);
+  ASSERT_TRUE(fs::exists(out / "checkpoint.bin"));
+  // The run is over; resuming its last checkpoint (t = 0.008 s) finishes it once more.
+  EXPECT_EQ(run("resume " + out.string() + " --threads 1", log), 0) << read(log);
+  EXPECT_NE(read(log).find("fibermps: ok"), std::string::npos) << read(log);
+  EXPECT_NE(read(out / "summary.json").find("\"resumed_from\""), std::string::npos);
+  // A folder without a checkpoint: exit 2 and one line that names the file.
+  EXPECT_EQ(run("resume " + dir.string(), log), 2);
+  const std::string message = read(log);
+  EXPECT_NE(message.find((dir / "checkpoint.bin").string() + ": cannot open the checkpoint"), std::string::npos)
+      << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+  EXPECT_EQ(run("resume", log), 2);
 }

@@ -1,0 +1,216 @@
+// Checkpoint and restart: a run stopped after a checkpoint and resumed from it must write
+// byte-identical files to the same run made in one go (tolerance zero: every frame, the
+// fiber frames, the orientation and Jeffery CSVs). The cases cover every state a step
+// carries: the T-bifurcation (inflow piston, fibers from the inflow and their random
+// generator, Stokes pressure, CHOLMOD, Bullet) and a dense fiber suspension in shear
+// (Bullet contacts and periodic images across the checkpoint, the Jeffery tracker). A checkpoint that is
+// missing, truncated, corrupt or not a checkpoint is refused with exit 2, one line that
+// says which, and the run's files untouched.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <string>
+#include <unistd.h>
+
+#include "app/Runner.h"
+#include "support/RunScene.h"
+
+namespace fibermps {
+namespace {
+
+using Files = std::map<std::string, std::string>;  // path below the run folder -> bytes
+
+std::string bytesOf(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Every output file but the summary (wall times) and the checkpoint itself.
+Files outputsOf(const std::filesystem::path& dir) {
+  Files files;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
+    if (!entry.is_regular_file()) continue;
+    const std::string name = std::filesystem::relative(entry.path(), dir).string();
+    if (name == "summary.json" || name == "checkpoint.bin") continue;
+    files[name] = bytesOf(entry.path());
+  }
+  return files;
+}
+
+struct Pieces {
+  RunSummary whole, stopped, resumed;
+  Files wholeFiles, resumedFiles;
+};
+
+// The scene in one go and, into another folder, stopped after `stopAfter` checkpoints and
+// resumed from the last.
+Pieces runInPieces(const std::string& scenePath, const std::vector<std::string>& overrides, double every,
+                   int stopAfter) {
+  Pieces p;
+  RunOptions options;
+  options.checkpointEvery = every;
+  std::filesystem::path wholeDir, piecesDir;
+  p.whole = testing::runSceneFile(scenePath, overrides, wholeDir, options);
+  options.stopAfterCheckpoints = stopAfter;
+  p.stopped = testing::runSceneFile(scenePath, overrides, piecesDir, options);
+  RunOptions resume;
+  resume.outputDir = piecesDir.string();
+  resume.quiet = true;
+  resumeRun(resume, p.resumed);
+  p.wholeFiles = outputsOf(wholeDir);
+  p.resumedFiles = outputsOf(piecesDir);
+  std::filesystem::remove_all(wholeDir);
+  std::filesystem::remove_all(piecesDir);
+  return p;
+}
+
+void expectIdentical(const Pieces& p, std::size_t minimumFiles) {
+  ASSERT_EQ(p.whole.status, "ok") << p.whole.message;
+  ASSERT_EQ(p.stopped.status, "interrupted") << p.stopped.message;
+  ASSERT_EQ(p.resumed.status, "ok") << p.resumed.message;
+  EXPECT_GT(p.resumed.resumedFrom, 0.0);
+  EXPECT_LT(p.stopped.steps, p.whole.steps) << "the run must have stopped before its end";
+  EXPECT_EQ(p.resumed.steps, p.whole.steps);
+  EXPECT_EQ(p.resumed.simulatedTime, p.whole.simulatedTime);
+  EXPECT_EQ(p.resumed.framesWritten, p.whole.framesWritten);
+  EXPECT_EQ(p.resumed.maxFiberContacts, p.whole.maxFiberContacts);
+  ASSERT_GE(p.wholeFiles.size(), minimumFiles);
+  ASSERT_EQ(p.wholeFiles.size(), p.resumedFiles.size());
+  for (const auto& [name, bytes] : p.wholeFiles) {
+    ASSERT_TRUE(p.resumedFiles.count(name)) << name << " missing after the resume";
+    EXPECT_TRUE(bytes == p.resumedFiles.at(name)) << name << " differs between the run in one go and the resumed one";
+  }
+}
+
+TEST(Checkpoint, TBifurcationResumedGivesByteIdenticalFrames) {
+  // 0.02 s: about 40 columns from the piston and their fibers; stopped at t = 0.012 s.
+  const Pieces p = runInPieces(testing::sceneFile("t_bifurcation.json"),
+                               {"time.end=0.02", "output.every=0.004", "analysis.orientation_at=[0.01,0.02]"},
+                               0.006, 2);
+  EXPECT_GT(p.whole.fibers, 0u) << "the window must include fibers from the inflow";
+  EXPECT_GT(p.stopped.fibers, 0u) << "fibers must be in Bullet at the checkpoint";
+  expectIdentical(p, 12);  // 6 particle frames, 6 fiber frames, orientation CSV and SVG
+  EXPECT_TRUE(p.wholeFiles.count("orientation.csv"));
+}
+
+// 20 fibers at 40 % in a periodic shear box (FiberContactTest's dense pack, seed 1):
+// fibers in contact with each other, with their periodic images and with the plates at
+// every checkpoint, and the Jeffery tracker on.
+const char* kDensePack = R"({
+  "name": "dense_pack", "seed": 1,
+  "particles": { "spacing": 0.25e-3 },
+  "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
+  "fibers": { "density": 2540, "particles_per_fiber": 4,
+              "generate": [ { "region": [[0, -1.25e-3], [5e-3, 1.25e-3]], "volume_fraction": 0.4 } ] },
+  "geometry": {
+    "walls": [
+      { "polyline": [[0, -1.25e-3], [5e-3, -1.25e-3]], "layers": 3, "side": "right", "velocity": [-0.125, 0] },
+      { "polyline": [[0, 1.25e-3], [5e-3, 1.25e-3]], "layers": 3, "side": "left", "velocity": [0.125, 0] }
+    ],
+    "fluid_blocks": [ { "box": [[0, -1.25e-3], [5e-3, 1.25e-3]], "velocity_gradient": [[0, 100], [0, 0]] } ],
+    "periodic": { "x": [0, 5e-3] }
+  },
+  "time": { "end": 0.12 },
+  "output": { "every": 0.01 },
+  "pressure": { "pnd_relaxation": 0.01 },
+  "stability": { "max_pnd_ratio": 3 },
+  "analysis": { "jeffery": { "shear_rate": 100 } }
+})";
+
+TEST(Checkpoint, FibersInContactResumedGiveByteIdenticalFrames) {
+  const std::filesystem::path scene =
+      std::filesystem::temp_directory_path() / ("fibermps_dense_pack_" + std::to_string(::getpid()) + ".json");
+  std::ofstream(scene) << kDensePack;
+  const Pieces p = runInPieces(scene.string(), {}, 0.03, 2);  // stopped at t = 0.06 s
+  std::filesystem::remove(scene);
+  EXPECT_GT(p.stopped.maxFiberContacts, 0) << "the fibers must touch, or Bullet's contacts are not tested";
+  expectIdentical(p, 26);  // 13 particle frames, 13 fiber frames, the Jeffery CSV and SVG
+  EXPECT_TRUE(p.wholeFiles.count("jeffery.csv"));
+}
+
+TEST(Checkpoint, WritingCheckpointsDoesNotChangeAFluidRun) {
+  // Without fibers there is nothing to rebuild at a checkpoint: the same frames with and
+  // without them.
+  RunOptions with;
+  with.checkpointEvery = 0.01;
+  std::filesystem::path a, b;
+  const RunSummary plain = testing::runSceneFile(testing::sceneFile("dam_break.json"), {"time.end=0.05"}, a);
+  const RunSummary checked = testing::runSceneFile(testing::sceneFile("dam_break.json"), {"time.end=0.05"}, b, with);
+  ASSERT_EQ(plain.status, "ok") << plain.message;
+  ASSERT_EQ(checked.status, "ok") << checked.message;
+  EXPECT_EQ(checked.checkpointsWritten, 4);  // 0.01 ... 0.04; none at the end
+  EXPECT_TRUE(std::filesystem::exists(b / "checkpoint.bin"));
+  EXPECT_EQ(outputsOf(a), outputsOf(b));
+  std::filesystem::remove_all(a);
+  std::filesystem::remove_all(b);
+}
+
+class BadCheckpoint : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    RunOptions options;
+    options.checkpointEvery = 0.01;
+    options.stopAfterCheckpoints = 1;
+    const RunSummary s =
+        testing::runSceneFile(testing::sceneFile("dam_break.json"), {"time.end=0.05"}, dir_, options);
+    ASSERT_EQ(s.status, "interrupted") << s.message;
+    checkpoint_ = dir_ / "checkpoint.bin";
+    good_ = bytesOf(checkpoint_);
+    ASSERT_GT(good_.size(), 1000u);
+    before_ = outputsOf(dir_);
+    summaryBefore_ = bytesOf(dir_ / "summary.json");
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Resumes from `bytes` as the checkpoint; the message, and checks nothing was touched.
+  std::string refusal(const std::string& bytes) {
+    std::ofstream(checkpoint_, std::ios::binary | std::ios::trunc) << bytes;
+    RunOptions options;
+    options.outputDir = dir_.string();
+    options.quiet = true;
+    RunSummary s;
+    EXPECT_EQ(resumeRun(options, s), 2);
+    EXPECT_EQ(s.status, "invalid");
+    EXPECT_EQ(s.message.find('\n'), std::string::npos) << "one line: " << s.message;
+    EXPECT_EQ(outputsOf(dir_), before_) << "a refused resume must not touch the frames";
+    EXPECT_EQ(bytesOf(dir_ / "summary.json"), summaryBefore_) << "nor the summary";
+    return s.message;
+  }
+
+  std::filesystem::path dir_, checkpoint_;
+  std::string good_, summaryBefore_;
+  Files before_;
+};
+
+TEST_F(BadCheckpoint, TruncatedIsRefused) {
+  EXPECT_NE(refusal(good_.substr(0, good_.size() / 2)).find("truncated checkpoint"), std::string::npos);
+  EXPECT_NE(refusal(good_.substr(0, 20)).find("truncated checkpoint"), std::string::npos);
+}
+
+TEST_F(BadCheckpoint, CorruptIsRefused) {
+  std::string flipped = good_;
+  flipped[flipped.size() / 2] ^= 0x10;
+  EXPECT_NE(refusal(flipped).find("corrupt checkpoint"), std::string::npos);
+}
+
+TEST_F(BadCheckpoint, OtherFilesAreRefused) {
+  EXPECT_NE(refusal("{\"name\": \"not a checkpoint\"}").find("not a fibermps checkpoint"), std::string::npos);
+  std::string future = good_;
+  future[8] = 99;  // format version
+  EXPECT_NE(refusal(future).find("format version 99"), std::string::npos);
+}
+
+TEST_F(BadCheckpoint, MissingIsRefused) {
+  std::filesystem::remove(checkpoint_);
+  RunOptions options;
+  options.outputDir = dir_.string();
+  RunSummary s;
+  EXPECT_EQ(resumeRun(options, s), 2);
+  EXPECT_NE(s.message.find("cannot open the checkpoint"), std::string::npos) << s.message;
+}
+
+}  // namespace
+}  // namespace fibermps
