@@ -5,6 +5,7 @@ add_library(fibermps_mps
   FiberClearance.cpp
   FluidSolver.cpp
   FreeSurface.cpp
+  Gravity.cpp
   InflowEmitter.cpp
   Operators.cpp
   PressureCorrection.cpp

@@ -8,6 +8,7 @@
 #include "mps/CollisionGuard.h"
 #include "mps/FiberClearance.h"
 #include "mps/FreeSurface.h"
+#include "mps/Gravity.h"
 #include "mps/Operators.h"
 #include "mps/PressureCorrection.h"
 #include "mps/StabilityCheck.h"
@@ -43,6 +44,7 @@ std::vector<std::string> FluidSolver::stages() const {
   std::vector<std::string> names = {"neighbour search", "predictor", "number density",
                                     "pressure assemble", "pressure solve", "correction"};
   if (findsFreeSurface_) names.insert(names.begin() + 3, "free surface");
+  if (hasGravity()) names.insert(names.begin() + 1, "gravity");
   if (clearsFibers()) names.insert(names.begin() + 1, "fiber clearance");
   if (wallMotion_.any()) names.push_back("moving walls");
   if (emitter_) names.push_back("inflow");
@@ -106,6 +108,10 @@ StepOutcome FluidSolver::step(double dt) {
     ScopedStageTimer t(timers_, "fiber clearance");
     stats_.fluidMovedOutOfFibers += keepFluidOutOfFibers(particles_, nb, fibers_->clearance * kernel_.l0, scratch_);
   }
+  if (hasGravity()) {
+    ScopedStageTimer t(timers_, "gravity");
+    applyGravity(particles_, settings_.gravity, dt);
+  }
   {
     ScopedStageTimer t(timers_, "predictor");
     const double nu = settings_.fluid.kinematicViscosity();
@@ -115,8 +121,8 @@ StepOutcome FluidSolver::step(double dt) {
     } else {
       const ImplicitViscosityReport report =
           withStokes ? stokesPressure_.predict(particles_, nb, implicitViscosity_, nu,
-                                               settings_.fluid.viscosity, density, settings_.gravity, dt)
-                     : implicitViscosity_.predict(particles_, nb, nu, settings_.gravity, dt);
+                                               settings_.fluid.viscosity, density, dt)
+                     : implicitViscosity_.predict(particles_, nb, nu, Vec2::Zero(), dt);
       ++stats_.implicitViscositySteps;
       stats_.viscosityIterationsTotal += report.iterations;
       stats_.rigidFibersLastStep = report.rigidFibers;

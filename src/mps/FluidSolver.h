@@ -64,12 +64,13 @@ class FluidSolver {
   void loadState(StateReader& in);
   void setFibers(const FiberSet* fibers) {
     fibers_ = fibers;
-    implicitViscosity_.setFibers(fibers, settings_.fluid.density);
+    implicitViscosity_.setFibers(fibers, settings_.fluid.density, settings_.gravity);
   }
 
  private:
   void searchNeighbours();
   bool clearsFibers() const { return fibers_ && fibers_->clearance > 0.0; }
+  bool hasGravity() const { return settings_.gravity.squaredNorm() > 0.0; }
   // Number density at r*; false (with the diagnosis in problem) when the predictor has
   // thrown a particle out of the domain or produced non-finite positions.
   bool updateNumberDensity(std::string& problem);

@@ -49,7 +49,7 @@ void StokesPressure::extendToWalls(const ParticleSet& p) {
 
 ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourhood& nb,
                                                 ImplicitViscosity& viscosity, double nu, double mu,
-                                                double density, const Vec2& gravity, double dt) {
+                                                double density, double dt) {
   const std::size_t n = p.size();
   const int count = static_cast<int>(n);
   q_.assign(n, 0.0);
@@ -57,7 +57,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   startPosition_ = p.position;
   force_.assign(n, Vec2::Zero());
   collectPairs(p, nb);
-  viscosity.assemble(p, nb, nu, gravity, dt);
+  viscosity.assemble(p, nb, nu, Vec2::Zero(), dt);
   // Q is solved on the movable particles and extended to the walls beside them; its
   // divergence sees every neighbour, so walls still hold the fluid.
   const auto solving = [&](std::size_t i) { return isMovable(p.kind[i]) && !p.freeSurface[i]; };

@@ -46,7 +46,7 @@ class StokesPressure {
   // step's. Returns the viscous CG iterations.
   ImplicitViscosityReport predict(ParticleSet& particles, const Neighbourhood& nb,
                                   ImplicitViscosity& viscosity, double nu, double mu,
-                                  double density, const Vec2& gravity, double dt);
+                                  double density, double dt);
   // Q of particle i of the current ordering (0 for particles it has not seen).
   double at(const ParticleSet& particles, std::size_t i) const;
   // The next step's Q starts from this step's whole pressure (particles.pressure, P + Q).

@@ -20,7 +20,7 @@ void predictExplicitViscosity(ParticleSet& particles, const Neighbourhood& nb,
         laplacian += isMovable(particles.kind[j]) ? w * du : (w * noSlipFactor(particles, j, r, nb.kernel.l0)) * du;
       });
     }
-    acceleration[i] = settings.gravity + (mu / settings.densityOf(particles.kind[i])) * c * laplacian;
+    acceleration[i] = (mu / settings.densityOf(particles.kind[i])) * c * laplacian;
   }
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;

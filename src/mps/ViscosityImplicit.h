@@ -52,9 +52,12 @@ class ImplicitViscosity {
                                   const Vec2& gravity, double dt);
   // Fibers to keep rigid in the solve (nullptr: none); their state is at r^k. The set may
   // be empty now and fill later (fibers from the inflow): each assemble() looks again.
-  void setFibers(const FiberSet* fibers, double fluidDensity) {
+  // gravity: what the gravity stage added to the particles' velocities (mps/Gravity.h),
+  // added here to the fibers' own momentum, which the stage does not see.
+  void setFibers(const FiberSet* fibers, double fluidDensity, const Vec2& gravity = Vec2::Zero()) {
     fibers_ = fibers;
     fluidDensity_ = fluidDensity;
+    fiberGravity_ = gravity;
   }
 
  private:
@@ -67,6 +70,7 @@ class ImplicitViscosity {
   const FiberSet* fibers_ = nullptr;
   const FiberSet* assembledFibers_ = nullptr;  // fibers_ when assemble() ran
   double fluidDensity_ = 1.0;
+  Vec2 fiberGravity_ = Vec2::Zero();
   double dt_ = 0.0;
 
   std::unique_ptr<LinearSolver> solver_;

@@ -96,8 +96,9 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     triplets_.emplace_back(base, base, mass);
     triplets_.emplace_back(base + 1, base + 1, mass);
     triplets_.emplace_back(base + 2, base + 2, inertia);
-    b[base] = mass * (fiber.velocity.x() + dt * gravity.x());
-    b[base + 1] = mass * (fiber.velocity.y() + dt * gravity.y());
+    const Vec2 fiberGravity = gravity + fiberGravity_;
+    b[base] = mass * (fiber.velocity.x() + dt * fiberGravity.x());
+    b[base + 1] = mass * (fiber.velocity.y() + dt * fiberGravity.y());
     b[base + 2] = inertia * fiber.angularVelocity;
     x[base] = fiber.velocity.x();
     x[base + 1] = fiber.velocity.y();

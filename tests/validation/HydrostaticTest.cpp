@@ -98,12 +98,17 @@ TEST(Hydrostatic, StaysPutFor100000Steps) {
   const double H = 0.15;
   const std::size_t fluidCount = p.count(ParticleKind::Fluid);
   const std::unique_ptr<FluidSolver> solver = makeFluidSolver(scene);
-  const int settle = 500, steps = 100000;
-  double surfaceAtSettle = 0.0, lateSpeed = 0.0, lateRms = 0.0, highest = 0.0;
+  // The surface sloshes by a quarter of a spacing from step to step, so the drift compares
+  // means over 1000 steps: just after settling and at the end (the instant values at the
+  // two ends differed by 0.7 % of H in one run and 1.6 % in another that differed from it
+  // only by round-off).
+  const int settle = 500, window = 1000, steps = 100000;
+  double surfaceAtSettle = 0.0, surfaceAtEnd = 0.0, lateSpeed = 0.0, lateRms = 0.0, highest = 0.0;
   for (int s = 1; s <= steps; ++s) {
     const StepOutcome outcome = solver->step(chooseTimeStep(p, solver->kernel(), settings).dt);
     ASSERT_TRUE(outcome.ok) << outcome.message;
-    if (s == settle) surfaceAtSettle = surfaceHeight(p, H / 2);
+    if (s > settle && s <= settle + window) surfaceAtSettle += surfaceHeight(p, H / 2) / window;
+    if (s > steps - window) surfaceAtEnd += surfaceHeight(p, H / 2) / window;
     if (s > steps - 1000) {
       lateSpeed = std::max(lateSpeed, maxMovableSpeed(p));
       double sum2 = 0.0;
@@ -114,8 +119,9 @@ TEST(Hydrostatic, StaysPutFor100000Steps) {
   }
   for (std::size_t i = 0; i < p.size(); ++i)
     if (p.kind[i] == ParticleKind::Fluid) highest = std::max(highest, p.position[i].y());
-  const double drift = std::abs(surfaceHeight(p, H / 2) - surfaceAtSettle);
-  std::printf("hydrostatic, 1e5 steps at l0 = 10 mm: surface drift %.3f %% of H, highest particle %.4f m, "
+  const double drift = std::abs(surfaceAtEnd - surfaceAtSettle);
+  std::printf("hydrostatic, 1e5 steps at l0 = 10 mm: surface drift %.3f %% of H (means over 1000 steps), "
+              "highest particle %.4f m, "
               "max |n - n0|/n0 %.3f; over the last 1000 steps: max speed %.4f m/s, RMS speed %.4f m/s\n",
               100 * drift / H, highest, solver->stats().maxPndDeviation, lateSpeed, lateRms);
   EXPECT_EQ(p.count(ParticleKind::Fluid), fluidCount);

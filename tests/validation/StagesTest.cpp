@@ -1,10 +1,12 @@
 // A scene pays only for the stages it needs (issue 6): the stage list the summary
 // reports, built from the scene, leaves out the Bullet world without fibers, the
 // free-surface search in a closed periodic box, the emitter without inflow, the fiber
-// clearance without fibers and the wall motion where every wall stands still.
+// clearance without fibers, the wall motion where every wall stands still and gravity
+// where there is none.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,33 @@ TEST(Stages, EachSceneRunsOnlyWhatItNeeds) {
 
   EXPECT_FALSE(has(dam, "moving walls"));
   EXPECT_TRUE(has(mold, "moving walls"));  // the inflow's piston
+
+  EXPECT_TRUE(has(dam, "gravity"));  // gravity only where the scene has it
+  EXPECT_FALSE(has(couette, "gravity"));
+  EXPECT_FALSE(has(fibers, "gravity"));
+  EXPECT_FALSE(has(mold, "gravity"));
+}
+
+// The summary lists the stages that ran, with their times: gravity among them only when
+// the scene has it.
+TEST(Stages, TheSummaryTimesGravityOnlyWhenTheSceneHasIt) {
+  std::filesystem::path withDir, withoutDir;
+  const RunSummary with = testing::runSceneFile(testing::sceneFile("dam_break.json"), {"time.end=0.01"}, withDir);
+  const RunSummary without = testing::runSceneFile(testing::sceneFile("dam_break.json"),
+                                                   {"time.end=0.01", "gravity=[0,0]"}, withoutDir);
+  std::filesystem::remove_all(withDir);
+  std::filesystem::remove_all(withoutDir);
+  ASSERT_EQ(with.status, "ok") << with.message;
+  ASSERT_EQ(without.status, "ok") << without.message;
+  const auto timed = [](const RunSummary& s, const std::string& stage) {
+    for (const auto& [name, seconds] : s.stageSeconds)
+      if (name == stage) return true;
+    return false;
+  };
+  EXPECT_TRUE(has(with.stages, "gravity"));
+  EXPECT_TRUE(timed(with, "gravity"));
+  EXPECT_FALSE(has(without.stages, "gravity"));
+  EXPECT_FALSE(timed(without, "gravity"));
 }
 
 }  // namespace
