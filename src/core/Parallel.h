@@ -5,6 +5,10 @@
 // lists) is concatenated in particle order, exactly as a serial loop would leave it.
 #include <algorithm>
 #include <cstddef>
+#include <memory>
+#include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace fibermps {
@@ -26,8 +30,32 @@ struct RowBuffers {
   std::vector<std::vector<T>> perThread;
 };
 
-template <class T, class Row>
-void appendRows(int n, RowBuffers<T>& buffers, std::vector<T>& out, std::vector<int>* rowEnd, Row&& row) {
+// An allocator whose vectors leave new elements default-initialised: appendRows sizes its
+// output before the threads copy into it, and zeroing a million matrix entries first cost
+// 4 % of the T-bifurcation.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using GatheredRows = std::vector<T, DefaultInitAllocator<T>>;
+
+template <class T, class Allocator, class Row>
+void appendRows(int n, RowBuffers<T>& buffers, std::vector<T, Allocator>& out, std::vector<int>* rowEnd, Row&& row) {
   const int threads = threadCount();
   buffers.perThread.resize(threads);
   std::vector<std::size_t> start(threads + 1, 0);

@@ -6,9 +6,24 @@
 
 #include <Eigen/Sparse>
 
+#include "core/Parallel.h"
+
 namespace fibermps {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
+
+// One entry for SparseMatrix::setFromTriplets (duplicates are summed). Unlike
+// Eigen::Triplet it is trivial, so a GatheredRows of them grows without being zeroed.
+struct MatrixEntry {
+  int r, c;
+  double v;
+  MatrixEntry() = default;
+  MatrixEntry(int row, int col, double value) : r(row), c(col), v(value) {}
+  int row() const { return r; }
+  int col() const { return c; }
+  double value() const { return v; }
+};
+using MatrixEntries = GatheredRows<MatrixEntry>;
 
 struct SolveReport {
   long iterations = 0;    // 1 for a direct solve

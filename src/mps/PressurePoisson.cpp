@@ -23,7 +23,7 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
   system.triplets.clear();
   system.rhs.resize(m);
   system.solution.resize(m);
-  appendRows(m, system.rowBuffers, system.triplets, nullptr, [&](int row, std::vector<Eigen::Triplet<double>>& out) {
+  appendRows(m, system.rowBuffers, system.triplets, nullptr, [&](int row, std::vector<MatrixEntry>& out) {
     const int i = system.particleOfUnknown[row];
     double diagonal = compressibilityDiagonal, divergenceSum = 0.0;
     // One pass: the Laplacian over the pressure carriers, the divergence (the model of

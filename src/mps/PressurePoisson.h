@@ -26,8 +26,8 @@ struct PressureSystem {
   Eigen::VectorXd solution;              // initial guess on entry to the solve
   std::vector<int> particleOfUnknown;
   std::vector<int> unknownOfParticle;    // -1 for particles that are not unknowns
-  std::vector<Eigen::Triplet<double>> triplets;
-  RowBuffers<Eigen::Triplet<double>> rowBuffers;  // the assembly's per-thread rows
+  MatrixEntries triplets;
+  RowBuffers<MatrixEntry> rowBuffers;  // the assembly's per-thread rows
 };
 
 inline bool isPressureUnknown(const ParticleSet& p, int i) {

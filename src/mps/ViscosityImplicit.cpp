@@ -44,7 +44,7 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
   const double c = dt_ * nu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
   for (Eigen::VectorXd* v : {&rhs_[0], &rhs_[1], &solution_[0], &solution_[1]}) v->resize(m);
   triplets_.clear();
-  appendRows(m, rowBuffers_, triplets_, nullptr, [&](int row, std::vector<Eigen::Triplet<double>>& out) {
+  appendRows(m, rowBuffers_, triplets_, nullptr, [&](int row, std::vector<MatrixEntry>& out) {
     const int i = particleOf_[row];
     double diagonal = 1.0;
     Vec2 rhs = particles.velocity[i] + dt_ * gravity;

@@ -75,8 +75,8 @@ class ImplicitViscosity {
 
   std::unique_ptr<LinearSolver> solver_;
   std::vector<int> unknownOf_, particleOf_;
-  std::vector<Eigen::Triplet<double>> triplets_;
-  RowBuffers<Eigen::Triplet<double>> rowBuffers_;  // the assembly's per-thread rows
+  MatrixEntries triplets_;
+  RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
   std::vector<std::array<double, 3>> fiberWallRight_;  // per fiber particle, see assembleWithFibers
   SparseMatrix matrix_;
   // Without fibers: one system per component. With fibers: one system of all unknowns

@@ -108,7 +108,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   // gathered in parallel in particle order. A wall's velocity goes to the right-hand side
   // of i's own unknowns: its fluid rows directly, its fiber's rows through fiberWallRight_
   // (the particles of one fiber may be in different threads' blocks).
-  using Triplet = Eigen::Triplet<double>;
+  using Triplet = MatrixEntry;
   const auto addSquare = [](const Row& row, double weight, std::vector<Triplet>& out) {
     for (int p = 0; p < 2; ++p)
       for (int q = 0; q < 2; ++q)
