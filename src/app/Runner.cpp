@@ -73,10 +73,9 @@ std::string describeScene(const LoadedScene& loaded) {
   if (std::isfinite(viscous))
     out << "; the explicit viscous limit is " << viscous << " s"
         << (scheme == "auto" ? " (auto: explicit viscosity when dt is within it, implicit otherwise)" : "");
-  out << ". Stages: neighbour search, predictor (" << scheme << " viscosity, nu = "
-      << s.solver.fluid.kinematicViscosity() << " m^2/s";
-  if (s.solver.gravity.norm() > 0) out << ", gravity";
-  out << "), free surface (beta " << s.solver.pressure.freeSurfaceBeta << "), pressure Poisson ("
+  out << ". Stages: neighbour search, " << (s.solver.gravity.norm() > 0 ? "gravity, " : "") << "predictor ("
+      << scheme << " viscosity, nu = " << s.solver.fluid.kinematicViscosity() << " m^2/s"
+      << "), free surface (beta " << s.solver.pressure.freeSurfaceBeta << "), pressure Poisson ("
       << s.solver.pressure.solver << ", "
       << (s.solver.pressure.source == PressureSource::Mixed ? "mixed" : "pnd") << " source), correction "
       << "with collision guard, output every " << s.output.every << " s (about "
