@@ -339,8 +339,15 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
           break;
         }
       double dt = chooseTimeStep(particles, kernel, scene.solver).dt;
-      // Land exactly on the next event; avoid a sliver step just before it.
-      if (time + dt > nextEvent - 1e-3 * dt) dt = nextEvent - time;
+      // Land exactly on the next event, without a sliver step just before it and without
+      // going past the stable dt: when the event is less than 0.1 % further than dt, two
+      // half steps reach it (stretching dt to it failed seed 5 of the T-bifurcation
+      // ensemble: 0.04 % above the Courant limit, refused by the fluid step).
+      if (time + dt >= nextEvent) {
+        dt = nextEvent - time;
+      } else if (time + dt > nextEvent - 1e-3 * dt) {
+        dt = 0.5 * (nextEvent - time);
+      }
       if (!(dt >= scene.solver.time.dtMin)) {
         progress->finish();
         summary.simulatedTime = time;

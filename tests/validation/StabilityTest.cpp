@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 
 #include "mps/FluidSolver.h"
@@ -62,6 +63,20 @@ TEST(Stability, ATankAtRestWithAnAbsurdDtMaxIsHeldByTheGravityLimit) {
   EXPECT_LT(solver->stats().maxPndDeviation, 0.5);
   // Still a tank at rest: no particle moves faster than a fall of 10 l0 would give.
   EXPECT_LT(maxMovableSpeed(p), std::sqrt(2.0 * g * 10.0 * l0));
+}
+
+// The runner lands steps exactly on frame times without ever asking the fluid step for
+// more than its stable dt (which the step refuses). Seed 5 of the T-bifurcation came within
+// 0.1 % short of the frame at 0.015 s; stretching that step to the frame put it 0.04 %
+// above the Courant limit and stopped the run with exit 3 (1 of 25 ensemble runs).
+TEST(Stability, LandingOnAFrameNeverExceedsTheStableStep) {
+  std::filesystem::path dir;
+  const RunSummary s =
+      testing::runSceneFile(testing::sceneFile("t_bifurcation.json"), {"seed=5", "time.end=0.016"}, dir);
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  EXPECT_EQ(s.simulatedTime, 0.016);
+  EXPECT_EQ(s.framesWritten, 5);  // 0, 0.005, 0.01, 0.015, 0.016
 }
 
 // bench_stability, dt_max lifted to the end time so that Courant sets the step: the dam
