@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include "app/Runner.h"
+#include "support/DensePackScene.h"
 #include "support/RunScene.h"
 
 namespace fibermps {
@@ -96,35 +97,15 @@ TEST(Checkpoint, TBifurcationResumedGivesByteIdenticalFrames) {
   EXPECT_TRUE(p.wholeFiles.count("orientation.csv"));
 }
 
-// 20 fibers at 40 % in a periodic shear box (FiberContactTest's dense pack, seed 1):
-// fibers in contact with each other, with their periodic images and with the plates at
-// every checkpoint, and the Jeffery tracker on.
-const char* kDensePack = R"({
-  "name": "dense_pack", "seed": 1,
-  "particles": { "spacing": 0.25e-3 },
-  "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
-  "fibers": { "density": 2540, "particles_per_fiber": 4,
-              "generate": [ { "region": [[0, -1.25e-3], [5e-3, 1.25e-3]], "volume_fraction": 0.4 } ] },
-  "geometry": {
-    "walls": [
-      { "polyline": [[0, -1.25e-3], [5e-3, -1.25e-3]], "layers": 3, "side": "right", "velocity": [-0.125, 0] },
-      { "polyline": [[0, 1.25e-3], [5e-3, 1.25e-3]], "layers": 3, "side": "left", "velocity": [0.125, 0] }
-    ],
-    "fluid_blocks": [ { "box": [[0, -1.25e-3], [5e-3, 1.25e-3]], "velocity_gradient": [[0, 100], [0, 0]] } ],
-    "periodic": { "x": [0, 5e-3] }
-  },
-  "time": { "end": 0.12 },
-  "output": { "every": 0.01 },
-  "pressure": { "pnd_relaxation": 0.01 },
-  "stability": { "max_pnd_ratio": 3 },
-  "analysis": { "jeffery": { "shear_rate": 100 } }
-})";
-
 TEST(Checkpoint, FibersInContactResumedGiveByteIdenticalFrames) {
   const std::filesystem::path scene =
       std::filesystem::temp_directory_path() / ("fibermps_dense_pack_" + std::to_string(::getpid()) + ".json");
-  std::ofstream(scene) << kDensePack;
-  const Pieces p = runInPieces(scene.string(), {}, 0.03, 2);  // stopped at t = 0.06 s
+  std::ofstream(scene) << testing::kDensePackScene;
+  // The dense pack of seed 1 (support/DensePackScene.h) with the Jeffery tracker, stopped at
+  // t = 0.06 s: fibers in contact with each other, their periodic images and the plates.
+  const Pieces p = runInPieces(scene.string(),
+                               {"seed=1", "time.end=0.12", "output.every=0.01", "analysis.jeffery={\"shear_rate\":100}"},
+                               0.03, 2);
   std::filesystem::remove(scene);
   EXPECT_GT(p.stopped.maxFiberContacts, 0) << "the fibers must touch, or Bullet's contacts are not tested";
   expectIdentical(p, 26);  // 13 particle frames, 13 fiber frames, the Jeffery CSV and SVG

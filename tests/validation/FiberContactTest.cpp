@@ -11,6 +11,7 @@
 #include "app/Simulation.h"
 #include "core/Segment.h"
 #include "mps/TimeStep.h"
+#include "support/DensePackScene.h"
 #include "support/RunScene.h"
 
 namespace fibermps {
@@ -99,24 +100,7 @@ TEST(FiberContact, TwoFibersInShearNeverOverlapAndKeepRotating) {
 // across the seam; no free-surface search in this filled box (spurious surface particles
 // pinned the pressure at 0 beside the rest of the box at MPa, which blew seed 9 up).
 LoadedScene densePack(int seed, double endTime = 1.0) {
-  nlohmann::json j = nlohmann::json::parse(R"({
-    "name": "dense_pack",
-    "particles": { "spacing": 0.25e-3 },
-    "fluid": { "density": 900, "viscosity": 200, "viscosity_scheme": "implicit" },
-    "fibers": { "density": 2540, "particles_per_fiber": 4,
-                "generate": [ { "region": [[0, -1.25e-3], [5e-3, 1.25e-3]], "volume_fraction": 0.4 } ] },
-    "geometry": {
-      "walls": [
-        { "polyline": [[0, -1.25e-3], [5e-3, -1.25e-3]], "layers": 3, "side": "right", "velocity": [-0.125, 0] },
-        { "polyline": [[0, 1.25e-3], [5e-3, 1.25e-3]], "layers": 3, "side": "left", "velocity": [0.125, 0] }
-      ],
-      "fluid_blocks": [ { "box": [[0, -1.25e-3], [5e-3, 1.25e-3]], "velocity_gradient": [[0, 100], [0, 0]] } ],
-      "periodic": { "x": [0, 5e-3] }
-    },
-    "time": { "end": 1.0 },
-    "pressure": { "pnd_relaxation": 0.01 },
-    "stability": { "max_pnd_ratio": 3 }
-  })");
+  nlohmann::json j = nlohmann::json::parse(testing::kDensePackScene);
   j["seed"] = seed;
   j["time"]["end"] = endTime;
   return loadSceneText(j.dump());
