@@ -220,15 +220,14 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
   double time = 0.0;
   long frameIndex = 0;
   double lastFrameTime = -1.0;
-  double checkpointEvery = options.checkpointEvery;
+  const double checkpointEvery = options.checkpointEvery;
   long checkpointIndex = 0;  // checkpoints due so far, at (k + 1) x checkpointEvery
   summary.checkpointEvery = checkpointEvery;
 
-  std::error_code dirError;
-  std::filesystem::create_directories(dir, dirError);
   std::unique_ptr<FrameWriter> frames;
   std::unique_ptr<FiberFrameWriter> fiberFrames;
   try {
+    std::filesystem::create_directories(dir);
     frames = std::make_unique<FrameWriter>(dir.string(), scene.output.fields);
     if (simulation.rigid()) fiberFrames = std::make_unique<FiberFrameWriter>(dir.string());
   } catch (const std::exception& e) {
@@ -285,7 +284,6 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
     summary.framesWritten = frames->framesWritten();
     summary.wallSeconds = wallBefore;
   }
-  std::unique_ptr<ProgressLine> progress;
   const auto writeCheckpoint = [&]() -> bool {
     ScopedStageTimer t(solver.timers(), "output");
     summary.wallSeconds =
@@ -319,10 +317,10 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
       writeFrame(0.0);
       sampleOrientation(0.0, eps);
     }
-    progress = std::make_unique<ProgressLine>(options.quiet);
+    ProgressLine progress(options.quiet);
     while (time < end - eps) {
       if (interrupted) {
-        progress->finish();
+        progress.finish();
         summary.simulatedTime = time;
         std::string message = "stopped by a signal at t = " + std::to_string(time) + " s";
         if (checkpointEvery > 0) {
@@ -349,7 +347,7 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
         dt = 0.5 * (nextEvent - time);
       }
       if (!(dt >= scene.solver.time.dtMin)) {
-        progress->finish();
+        progress.finish();
         summary.simulatedTime = time;
         return finish("unstable", "time step " + std::to_string(dt) + " s fell below " +
                                       std::to_string(scene.solver.time.dtMin) + " s at t = " +
@@ -359,7 +357,7 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
       if (fiberFrames) fibersBeforeStep = simulation.fibers();
       const StepOutcome outcome = simulation.step(dt);
       if (!outcome.ok) {
-        progress->finish();
+        progress.finish();
         summary.simulatedTime = time;
         if (lastFrameTime < time) writeFrameOf(beforeStep, fibersBeforeStep, time);
         return finish("unstable", outcome.message + " (t = " + std::to_string(time + dt) +
@@ -382,26 +380,26 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
         writeFrame(time);
       }
       summary.simulatedTime = time;
-      progress->update(solver.stepCount(), time, end, dt, particles.size());
+      progress.update(solver.stepCount(), time, end, dt, particles.size());
       if (full) {
         if (lastFrameTime < time) writeFrame(time);
-        progress->finish();
+        progress.finish();
         return finish("ok", "the cavity is full at t = " + std::to_string(time) + " s", 0);
       }
       if (checkpointEvery > 0 && time < end - eps && time >= (checkpointIndex + 1) * checkpointEvery - eps) {
         while (time >= (checkpointIndex + 1) * checkpointEvery - eps) ++checkpointIndex;
         if (!writeCheckpoint()) {
-          progress->finish();
+          progress.finish();
           return finish("error", "cannot write the checkpoint " + checkpointPath(dir.string()), 1);
         }
         if (options.stopAfterCheckpoints > 0 && summary.checkpointsWritten >= options.stopAfterCheckpoints) {
-          progress->finish();
+          progress.finish();
           return finish("interrupted", "stopped after checkpoint " + std::to_string(summary.checkpointsWritten) +
                                            " at t = " + std::to_string(time) + " s", 1);
         }
       }
     }
-    progress->finish();
+    progress.finish();
     return finish("ok", "reached the end time", 0);
   } catch (const std::exception& e) {
     return finish("error", e.what(), 1);
