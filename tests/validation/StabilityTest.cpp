@@ -68,11 +68,12 @@ TEST(Stability, ATankAtRestWithAnAbsurdDtMaxIsHeldByTheGravityLimit) {
 // The runner lands steps exactly on frame times without ever asking the fluid step for
 // more than its stable dt (which the step refuses). Seed 5 of the T-bifurcation came within
 // 0.1 % short of the frame at 0.015 s; stretching that step to the frame put it 0.04 %
-// above the Courant limit and stopped the run with exit 3 (1 of 25 ensemble runs).
+// above the Courant limit and stopped the run with exit 3 (1 of 25 ensemble runs). The
+// Courant number that run had is pinned, so the case stays the one that failed.
 TEST(Stability, LandingOnAFrameNeverExceedsTheStableStep) {
   std::filesystem::path dir;
-  const RunSummary s =
-      testing::runSceneFile(testing::sceneFile("t_bifurcation.json"), {"seed=5", "time.end=0.016"}, dir);
+  const RunSummary s = testing::runSceneFile(testing::sceneFile("t_bifurcation.json"),
+                                             {"seed=5", "time.end=0.016", "time.courant=0.2"}, dir);
   std::filesystem::remove_all(dir);
   ASSERT_EQ(s.status, "ok") << s.message;
   EXPECT_EQ(s.simulatedTime, 0.016);
