@@ -2,6 +2,9 @@
 // particles move, so the analysis is redone for every new matrix; asked again with the
 // same matrix (the implicit viscosity solves one matrix for two components and every
 // Uzawa iteration of a step) it reuses the factor: one comparison of the arrays instead.
+// No residual is computed (a product with the matrix per solve, 3 % of a T-bifurcation
+// step): a factor that failed is reported by CHOLMOD, and a non-finite solution is caught
+// by the step's checks.
 // Simplicial, not supernodal: these 2D particle matrices (1e4 unknowns, ~20 per row) make
 // small supernodes, where the supernodal path's BLAS calls cost more than they save (the
 // T-bifurcation's first 0.06 s: predictor 9.1 s supernodal, 6.1 s simplicial).
@@ -19,39 +22,73 @@ class CholmodSolver final : public LinearSolver {
   CholmodSolver() { llt_.cholmod().print = 0; }
   const char* name() const override { return "cholmod"; }
   SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    if (!A.isCompressed()) {  // the triangle walks below read compressed columns
+      SparseMatrix compressed = A;
+      compressed.makeCompressed();
+      return solve(compressed, b, x);
+    }
     SolveReport report;
     report.iterations = 1;
     if (!sameAsFactored(A)) {
       factored_ = false;
-      llt_.compute(A);
+      copyLowerTriangle(A);
+      llt_.compute(lower_);
       if (llt_.info() != Eigen::Success) {
         report.ok = false;
         report.message = "CHOLMOD factorization failed (matrix not positive definite)";
         return report;
       }
-      last_ = A;
-      last_.makeCompressed();
       factored_ = true;
     }
     x = llt_.solve(b);
-    const double bNorm = b.norm();
-    report.residual = bNorm > 0.0 ? (b - A * x).norm() / bNorm : 0.0;
     return report;
   }
 
  private:
   Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower> llt_;
-  SparseMatrix last_;  // the matrix llt_ holds the factor of
+  // The lower triangle of the matrix llt_ holds the factor of: all that CHOLMOD reads
+  // (given the whole matrix it copied and transposed both halves in every analysis and
+  // factorization), and all a symmetric matrix needs to be recognised when asked again.
+  SparseMatrix lower_;
   bool factored_ = false;
 
+  // Column-major with sorted rows (compressed), so each column's lower part is a suffix.
+  static const int* lowerBegin(const SparseMatrix& A, Eigen::Index column) {
+    const int* first = A.innerIndexPtr() + A.outerIndexPtr()[column];
+    const int* last = A.innerIndexPtr() + A.outerIndexPtr()[column + 1];
+    return std::lower_bound(first, last, static_cast<int>(column));
+  }
+
+  void copyLowerTriangle(const SparseMatrix& A) {
+    const Eigen::Index n = A.cols();
+    lower_.resize(A.rows(), n);
+    Eigen::Index count = 0;
+    for (Eigen::Index c = 0; c < n; ++c) count += A.innerIndexPtr() + A.outerIndexPtr()[c + 1] - lowerBegin(A, c);
+    lower_.resizeNonZeros(count);
+    Eigen::Index k = 0;
+    for (Eigen::Index c = 0; c < n; ++c) {
+      lower_.outerIndexPtr()[c] = static_cast<int>(k);
+      const int* first = lowerBegin(A, c);
+      const Eigen::Index from = first - A.innerIndexPtr(), to = A.outerIndexPtr()[c + 1];
+      std::copy(A.innerIndexPtr() + from, A.innerIndexPtr() + to, lower_.innerIndexPtr() + k);
+      std::copy(A.valuePtr() + from, A.valuePtr() + to, lower_.valuePtr() + k);
+      k += to - from;
+    }
+    lower_.outerIndexPtr()[n] = static_cast<int>(k);
+  }
+
   bool sameAsFactored(const SparseMatrix& A) const {
-    if (!factored_ || !A.isCompressed() || A.rows() != last_.rows() || A.cols() != last_.cols() ||
-        A.nonZeros() != last_.nonZeros())
-      return false;
-    const auto nnz = A.nonZeros();
-    return std::equal(A.outerIndexPtr(), A.outerIndexPtr() + A.outerSize() + 1, last_.outerIndexPtr()) &&
-           std::equal(A.innerIndexPtr(), A.innerIndexPtr() + nnz, last_.innerIndexPtr()) &&
-           std::equal(A.valuePtr(), A.valuePtr() + nnz, last_.valuePtr());
+    if (!factored_ || !A.isCompressed() || A.rows() != lower_.rows() || A.cols() != lower_.cols()) return false;
+    for (Eigen::Index c = 0; c < A.cols(); ++c) {
+      const int* first = lowerBegin(A, c);
+      const Eigen::Index from = first - A.innerIndexPtr(), to = A.outerIndexPtr()[c + 1];
+      const Eigen::Index mine = lower_.outerIndexPtr()[c];
+      if (to - from != lower_.outerIndexPtr()[c + 1] - mine ||
+          !std::equal(A.innerIndexPtr() + from, A.innerIndexPtr() + to, lower_.innerIndexPtr() + mine) ||
+          !std::equal(A.valuePtr() + from, A.valuePtr() + to, lower_.valuePtr() + mine))
+        return false;
+    }
+    return true;
   }
 };
 

@@ -27,7 +27,7 @@ using MatrixEntries = GatheredRows<MatrixEntry>;
 
 struct SolveReport {
   long iterations = 0;    // 1 for a direct solve
-  double residual = 0.0;  // relative residual |b - Ax| / |b|
+  double residual = 0.0;  // relative residual |b - Ax| / |b| (iterative; a direct solve leaves 0)
   bool ok = true;
   std::string message;
 };

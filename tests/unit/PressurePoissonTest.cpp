@@ -71,7 +71,7 @@ TEST(PressurePoisson, ConjugateGradientsAndCholmodAgree) {
   ASSERT_TRUE(cg.ok) << cg.message;
   ASSERT_TRUE(chol.ok) << chol.message;
   EXPECT_GT(cg.iterations, 1);
-  EXPECT_LT(chol.residual, 1e-10);
+  EXPECT_LT((system.rhs - system.matrix * xChol).norm(), 1e-10 * system.rhs.norm());
   EXPECT_LT((xCg - xChol).norm(), 1e-9 * xChol.norm());
 }
 
