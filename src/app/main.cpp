@@ -12,6 +12,7 @@
 
 #include "app/Ensemble.h"
 #include "app/Runner.h"
+#include "core/HeapPolicy.h"
 #include "core/Parallel.h"
 #include "scene/SceneLoader.h"
 
@@ -91,6 +92,7 @@ bool parseThreads(const std::string* value, int& threads) {
 
 int main(int argc, char** argv) {
   using namespace fibermps;
+  keepLargeBuffersInHeap();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty()) return usageError("missing command");
   if (args[0] == "--help" || args[0] == "-h" || args[0] == "help") {

@@ -1,5 +1,6 @@
 add_library(fibermps_core
   CellGrid.cpp
+  HeapPolicy.cpp
   Kernel.cpp
   Parallel.cpp
   ParticleSet.cpp

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "analysis/JefferyOrbit.h"
+#include "core/HeapPolicy.h"
 #include "support/JefferyMetrics.h"
 #include "support/RunScene.h"
 
@@ -76,6 +77,7 @@ void rigidCost(int fibers) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fibermps::keepLargeBuffersInHeap();
   std::vector<int> ratios;
   for (int a = 1; a < argc; ++a) ratios.push_back(std::atoi(argv[a]));
   if (ratios.empty()) ratios = {4, 10};

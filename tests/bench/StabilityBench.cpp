@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/HeapPolicy.h"
 #include "support/RunScene.h"
 
 namespace {
@@ -76,6 +77,7 @@ void bisect(const Case& c) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fibermps::keepLargeBuffersInHeap();
   const std::vector<Case> cases = {{"dam_break", "dam_break.json", "0.5"},
                                    {"t_bifurcation", "t_bifurcation.json", "0.02"}};
   std::vector<std::string> wanted(argv + 1, argv + argc);

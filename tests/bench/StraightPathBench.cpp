@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/HeapPolicy.h"
 #include "support/ChannelMetrics.h"
 #include "support/RunScene.h"
 
@@ -31,6 +32,7 @@ void printImplicit(const std::string& label, const RunSummary& run, const std::f
 }  // namespace
 
 int main(int argc, char** argv) {
+  fibermps::keepLargeBuffersInHeap();
   bool convergence = false;
   std::string scenes = FIBERMPS_SCENES_DIR;
   for (int k = 1; k < argc; ++k) {

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "core/HeapPolicy.h"
 #include "support/ChannelMetrics.h"
 #include "support/CouetteMetrics.h"
 #include "support/JefferyMetrics.h"
@@ -189,6 +190,7 @@ std::string svg(const std::vector<Case>& all, const std::vector<Point>& points) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  fibermps::keepLargeBuffersInHeap();
   std::filesystem::path outDir = "sweep";
   bool longRuns = false;
   for (int k = 1; k < argc; ++k) {

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/RegionOrientation.h"
+#include "core/HeapPolicy.h"
 #include "support/RunScene.h"
 
 namespace {
@@ -169,6 +170,7 @@ int checkAreas(const std::filesystem::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  fibermps::keepLargeBuffersInHeap();
   int runs = 3;
   for (int k = 1; k < argc; ++k) {
     if (std::strcmp(argv[k], "--runs") == 0 && k + 1 < argc) {
