@@ -22,7 +22,7 @@ class CholmodSolver final : public LinearSolver {
   CholmodSolver() { llt_.cholmod().print = 0; }
   const char* name() const override { return "cholmod"; }
   SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
-    if (!A.isCompressed()) {  // the triangle walks below read compressed columns
+    if (!A.isCompressed()) {  // sameAsFactored reads compressed columns
       SparseMatrix compressed = A;
       compressed.makeCompressed();
       return solve(compressed, b, x);
@@ -31,7 +31,8 @@ class CholmodSolver final : public LinearSolver {
     report.iterations = 1;
     if (!sameAsFactored(A)) {
       factored_ = false;
-      copyLowerTriangle(A);
+      lower_ = A.triangularView<Eigen::Lower>();
+      lower_.makeCompressed();  // already is; sameAsFactored relies on it
       llt_.compute(lower_);
       if (llt_.info() != Eigen::Success) {
         report.ok = false;
@@ -52,29 +53,12 @@ class CholmodSolver final : public LinearSolver {
   SparseMatrix lower_;
   bool factored_ = false;
 
-  // Column-major with sorted rows (compressed), so each column's lower part is a suffix.
+  // Column-major with sorted rows (compressed), so each column's lower part is a suffix:
+  // compared in place, without a copy for each of a step's solves.
   static const int* lowerBegin(const SparseMatrix& A, Eigen::Index column) {
     const int* first = A.innerIndexPtr() + A.outerIndexPtr()[column];
     const int* last = A.innerIndexPtr() + A.outerIndexPtr()[column + 1];
     return std::lower_bound(first, last, static_cast<int>(column));
-  }
-
-  void copyLowerTriangle(const SparseMatrix& A) {
-    const Eigen::Index n = A.cols();
-    lower_.resize(A.rows(), n);
-    Eigen::Index count = 0;
-    for (Eigen::Index c = 0; c < n; ++c) count += A.innerIndexPtr() + A.outerIndexPtr()[c + 1] - lowerBegin(A, c);
-    lower_.resizeNonZeros(count);
-    Eigen::Index k = 0;
-    for (Eigen::Index c = 0; c < n; ++c) {
-      lower_.outerIndexPtr()[c] = static_cast<int>(k);
-      const int* first = lowerBegin(A, c);
-      const Eigen::Index from = first - A.innerIndexPtr(), to = A.outerIndexPtr()[c + 1];
-      std::copy(A.innerIndexPtr() + from, A.innerIndexPtr() + to, lower_.innerIndexPtr() + k);
-      std::copy(A.valuePtr() + from, A.valuePtr() + to, lower_.valuePtr() + k);
-      k += to - from;
-    }
-    lower_.outerIndexPtr()[n] = static_cast<int>(k);
   }
 
   bool sameAsFactored(const SparseMatrix& A) const {
