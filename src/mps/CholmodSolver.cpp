@@ -53,8 +53,8 @@ class CholmodSolver final : public LinearSolver {
   SparseMatrix lower_;
   bool factored_ = false;
 
-  // Column-major with sorted rows (compressed), so each column's lower part is a suffix:
-  // compared in place, without a copy for each of a step's solves.
+  // Column-major with sorted rows, compressed (solve() sees to it), so each column's lower
+  // part is a suffix: compared in place, without a copy for each of a step's solves.
   static const int* lowerBegin(const SparseMatrix& A, Eigen::Index column) {
     const int* first = A.innerIndexPtr() + A.outerIndexPtr()[column];
     const int* last = A.innerIndexPtr() + A.outerIndexPtr()[column + 1];
@@ -62,7 +62,7 @@ class CholmodSolver final : public LinearSolver {
   }
 
   bool sameAsFactored(const SparseMatrix& A) const {
-    if (!factored_ || !A.isCompressed() || A.rows() != lower_.rows() || A.cols() != lower_.cols()) return false;
+    if (!factored_ || A.rows() != lower_.rows() || A.cols() != lower_.cols()) return false;
     for (Eigen::Index c = 0; c < A.cols(); ++c) {
       const int* first = lowerBegin(A, c);
       const Eigen::Index from = first - A.innerIndexPtr(), to = A.outerIndexPtr()[c + 1];
