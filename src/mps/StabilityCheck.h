@@ -1,7 +1,9 @@
 #pragma once
 // Detects a step that went wrong: non-finite values, a particle outside the domain, or a
 // number density far beyond n0. Returns an empty string when all is well, else a
-// diagnosis naming the particle, where it is and what failed.
+// diagnosis naming the particle, where it is and what failed. The number density read is
+// the step's predicted one (after the predictor, before the pressure step), so at a large
+// step a single close pair shows in it before its pressure pushes it apart.
 #include <string>
 
 #include "core/Domain.h"

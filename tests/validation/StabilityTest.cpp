@@ -82,12 +82,13 @@ TEST(Stability, LandingOnAFrameNeverExceedsTheStableStep) {
 
 // bench_stability, dt_max lifted to the end time so that Courant sets the step: the dam
 // break to 0.5 s is stable up to 0.594 (unstable at 0.6), the T-bifurcation's inflow to
-// 0.02 s up to 0.838 (unstable at 0.844). Asserted here at about half of each.
+// 0.02 s up to 0.988 (unstable at 0.994). Asserted here at about half of the first and
+// 0.4 of the second (the whole fill is less stable than its inflow: scenes/README.md).
 struct CourantCase {
   const char* scene;
   const char* end;
   double courant;
-  double maxPndDeviation;  // bound; measured 0.55 and 0.61 at these Courant numbers
+  double maxPndDeviation;  // bound; measured 0.50 and 0.54 at these Courant numbers
 };
 
 class CourantMargin : public ::testing::TestWithParam<CourantCase> {};

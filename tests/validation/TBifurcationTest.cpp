@@ -3,12 +3,14 @@
 // bottom wall near the paper's 0.04 s (section 4.2). The whole fill and the 12 areas'
 // histograms are a benchmark (tests/bench/TBifurcationBench.cpp).
 //
-// The bound is 20 %, not the 15 %, and the target is not met: the front
-// runs at 1.15 U (2.87 mm per 5 ms) because the resin behind it is 10-25 % short of
-// particles over its last 4 mm (a known defect: those particles count as free surface,
-// so no pressure pulls them together), which puts it 2 mm ahead of a dense front at
-// 0.03 s. Seeds 1-4 arrive at 0.0336, 0.0339, 0.0343, 0.0344 s (-16 to -14 %) since the
-// fibers from the inflow are rigid in the implicit viscous solve (0.0344 s before).
+// The bound is 20 %, not the 15 %: the 15 % is for the median of 25 runs
+// (-12.7 %, bench_t_bifurcation --areas), while seed 1, the one run here, arrives at
+// 0.0344 s (-14 %), too close to 15 % for a bound that rounding must not cross. The front
+// runs ahead of the paper's because the resin behind it is short of particles over its
+// last few millimetres (a known defect: those particles count as free surface, so no
+// pressure pulls them together). Seeds 1-4 arrive at 0.0344, 0.0351, 0.0363, 0.0354 s at
+// the scene's Courant 0.4 with pnd_relaxation 0.2 (0.0336-0.0344 s with the earlier Courant
+// 0.2-0.3 and pnd_relaxation 0.01).
 #include <gtest/gtest.h>
 
 #include <filesystem>
