@@ -82,8 +82,9 @@ TEST(Stability, LandingOnAFrameNeverExceedsTheStableStep) {
 
 // bench_stability, dt_max lifted to the end time so that Courant sets the step: the dam
 // break to 0.5 s is stable up to 0.594 (unstable at 0.6), the T-bifurcation's inflow to
-// 0.02 s up to 0.988 (unstable at 0.994). Asserted here at about half of the first and
-// 0.4 of the second (the whole fill is less stable than its inflow: scenes/README.md).
+// 0.02 s up to 0.988 (unstable at 0.994). Asserted here at Courant 0.3 (about half of the
+// first) and 0.4 (about 40 % of the second: the whole fill is less stable than its inflow
+// and runs at 0.4, README.md "Performance now").
 struct CourantCase {
   const char* scene;
   const char* end;
