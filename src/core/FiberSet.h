@@ -30,9 +30,10 @@ struct FiberSet {
   // when it lies along the flow and locks at a small angle; at the geometric surface (0.5)
   // it turns 4x too fast there (that solve has no incompressibility). The aligned rotation
   // rate scales as lever / N^2, Jeffery's as 1 / N^2, so one value serves every aspect
-  // ratio: 0.1, set on the aspect-4 orbit (first half-turn 0.034 s against Jeffery's 0.027;
-  // 0.15 turns later half-turns in 0.01 s, r_e 1.4); see scenes/README.md.
-  double lever = 0.1;
+  // ratio: 0.06, set on the aspect-4 and aspect-10 orbits with the pressure turning no
+  // fiber (mps/PressureCorrection.h): r_e 3.1 and 9.75 (0.04: 5.8 for N = 4, 0.08: 2.6);
+  // see scenes/README.md.
+  double lever = 0.06;
   // Fluid clearance, in l0: after Bullet has moved the fibers, a fluid particle closer than
   // this to a fiber particle is moved out to it (see mps/FiberClearance.h). 0: off.
   double clearance = 0.5;

@@ -20,9 +20,27 @@ void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
   }
 }
 
+void averageOverFibers(const ParticleSet& particles, std::vector<Vec2>& acceleration) {
+  const int maxFiber = particles.fiberId.empty() ? -1 : *std::max_element(particles.fiberId.begin(), particles.fiberId.end());
+  if (maxFiber < 0) return;
+  std::vector<Vec2> sum(maxFiber + 1, Vec2::Zero());
+  std::vector<int> count(maxFiber + 1, 0);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const int f = particles.fiberId[i];
+    if (f < 0 || !isMovable(particles.kind[i])) continue;
+    sum[f] += acceleration[i];
+    ++count[f];
+  }
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    const int f = particles.fiberId[i];
+    if (f >= 0 && isMovable(particles.kind[i])) acceleration[i] = sum[f] / count[f];
+  }
+}
+
 int correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,
                                 const SolverSettings& settings, double dt, std::vector<Vec2>& acceleration) {
   pressureAcceleration(particles, nb, settings, acceleration);
+  averageOverFibers(particles, acceleration);
   const double limit = settings.pressure.maxCorrection * nb.kernel.l0;
   const int n = static_cast<int>(particles.size());
   int limited = 0;

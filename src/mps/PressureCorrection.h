@@ -2,6 +2,8 @@
 // Correction (paper 3.1): u' = u* - dt/rho <grad P>, r' = r* + dt (u' - u*), with the
 // minimum-pressure gradient (Koshizuka 1998) so that pressure forces stay repulsive.
 // Particles that carry no pressure (dummies, walls away from the fluid) are left out.
+// A fiber's particles all get the fiber's mean acceleration: the pressure pushes a fiber
+// but does not turn it (see averageOverFibers).
 #include <vector>
 
 #include "core/ParticleSet.h"
@@ -14,6 +16,12 @@ namespace fibermps {
 // rho_i is the fiber density for fiber particles, so a fiber gets the right acceleration.
 void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
                           const SolverSettings& settings, std::vector<Vec2>& out);
+
+// Replaces each fiber particle's acceleration by its fiber's mean. On a line one particle
+// thick the minimum-pressure gradient is a repulsion from the nearest neighbours, and its
+// torque held an aspect-20 fiber near 0 deg in shear for 0.3 s (Jeffery: it tumbles in
+// 0.25 s); the fiber's turning comes from the viscous solve (FiberSet::lever).
+void averageOverFibers(const ParticleSet& particles, std::vector<Vec2>& acceleration);
 
 // Returns the number of particles whose correction was cut to pressure.maxCorrection.
 int correctWithPressureGradient(ParticleSet& particles, const Neighbourhood& nb,

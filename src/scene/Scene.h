@@ -68,7 +68,7 @@ struct FiberSpec {
   double density = 2540.0;
   int particlesPerFiber = 4;
   double friction = 0.0;
-  double lever = 0.1;
+  double lever = 0.06;
   double clearance = 0.5;
   std::vector<ExplicitFiberSpec> explicitFibers;
   std::vector<FiberGenerateSpec> generate;

@@ -121,4 +121,40 @@ TEST(PressureCorrection, LimitsTheShiftOfAParticleToMaxCorrection) {
   }
 }
 
+// The pressure pushes a fiber without turning it: its particles all move by their mean
+// correction (the minimum-pressure gradient of a one-particle line would lock it in shear).
+TEST(PressureCorrection, MovesAFibersParticlesTogether) {
+  Tank t;
+  std::vector<std::size_t> fiber;  // four fluid particles in a row near the block's middle
+  for (std::size_t i = 0; i < t.particles.size(); ++i) {
+    const Vec2 p = t.particles.position[i];
+    if (t.particles.kind[i] == ParticleKind::Fluid && std::abs(p.y() - 5.5e-3) < 0.3e-3 && p.x() > 5e-3 && p.x() < 9e-3) {
+      t.particles.kind[i] = ParticleKind::Fiber;
+      t.particles.fiberId[i] = 0;
+      fiber.push_back(i);
+    }
+  }
+  ASSERT_EQ(fiber.size(), 4u);
+  for (std::size_t i = 0; i < t.particles.size(); ++i)  // a gradient plus a bump at one end
+    t.particles.pressure[i] = 1e3 * t.particles.position[i].x() + 50.0 * std::exp(-(t.particles.position[i] - t.particles.position[fiber[0]]).squaredNorm() / 1e-6);
+  SolverSettings settings;
+  settings.fluid.density = 1000;
+  settings.pressure.maxCorrection = 0.0;
+  const Neighbourhood nb{t.particles.position, t.list, t.kernel, t.domain};
+  std::vector<Vec2> single;
+  pressureAcceleration(t.particles, nb, settings, single);
+  Vec2 mean = Vec2::Zero();
+  for (std::size_t i : fiber) mean += 0.25 * single[i];
+  ASSERT_GT((single[fiber[0]] - single[fiber[3]]).norm(), 0.1 * mean.norm()) << "the field must turn a free line";
+  const std::vector<Vec2> before = t.particles.position;
+  std::vector<Vec2> acceleration;
+  correctWithPressureGradient(t.particles, nb, settings, 1e-2, acceleration);
+  for (std::size_t i = 0; i < t.particles.size(); ++i) {
+    const Vec2 expected = t.particles.fiberId[i] == 0 ? mean : single[i];
+    EXPECT_LT((acceleration[i] - expected).norm(), 1e-12 * (expected.norm() + mean.norm())) << i;
+  }
+  for (std::size_t i : fiber)
+    EXPECT_LT(((t.particles.position[i] - before[i]) - (t.particles.position[fiber[0]] - before[fiber[0]])).norm(), 1e-15);
+}
+
 }  // namespace fibermps
