@@ -17,7 +17,7 @@ namespace fibermps {
 
 TEST(SkinCore, SkinIsMoreAlignedThanCoreOnceTheShortPathIsFull) {
   const std::vector<std::string> shorter = {
-      "geometry.walls.2.polyline=[[0,-1e-3],[0,5e-3],[30e-3,5e-3],[30e-3,0],[6e-3,0],[5e-3,-1e-3]]",
+      "geometry.walls.2.polyline=[[0,-4.5e-3],[0,-1e-3],[0,5e-3],[30e-3,5e-3],[30e-3,0],[6e-3,0],[5e-3,-1e-3],[5e-3,-4.5e-3]]",
       "analysis.regions.0.box=[[10e-3,0],[25e-3,1e-3]]", "analysis.regions.1.box=[[10e-3,1e-3],[25e-3,4e-3]]",
       "analysis.regions.2.box=[[10e-3,4e-3],[25e-3,5e-3]]"};
   std::filesystem::path dir;
