@@ -4,12 +4,13 @@
 // histograms are a benchmark (tests/bench/TBifurcationBench.cpp).
 //
 // The bound is 20 %, not the 15 %: the 15 % is for the median of 25 runs
-// (-12.7 %, bench_t_bifurcation --areas), while seed 1, the one run here, arrives at
-// 0.0344 s (-14 %), too close to 15 % for a bound that rounding must not cross. The front
+// (-12.2 %, bench_t_bifurcation --areas), while seed 1, the one run here, arrives at
+// 0.0351 s (-12.2 %; 0.0344 s, -14 %, before the pressure stopped turning fibers), too
+// close to 15 % for a bound that rounding must not cross. The front
 // runs ahead of the paper's because the resin behind it is short of particles over its
 // last few millimetres (a known defect: those particles count as free surface, so no
-// pressure pulls them together). Seeds 1-4 arrive at 0.0344, 0.0351, 0.0363, 0.0354 s at
-// the scene's Courant 0.4 with pnd_relaxation 0.2 (0.0336-0.0344 s with the earlier Courant
+// pressure pulls them together). Seeds 1-4 arrive at 0.0351, 0.0358, 0.0360, 0.0355 s
+// (before: 0.0344, 0.0351, 0.0363, 0.0354 s; 0.0336-0.0344 s with the earlier Courant
 // 0.2-0.3 and pnd_relaxation 0.01).
 #include <gtest/gtest.h>
 
