@@ -3,15 +3,14 @@
 // bottom wall near the paper's 0.04 s (section 4.2). The whole fill and the 12 areas'
 // histograms are a benchmark (tests/bench/TBifurcationBench.cpp).
 //
-// The bound is 20 %, not the issue's 15 %: the issue's 15 % is for the median of 25 runs
-// (-12.2 %, bench_t_bifurcation --areas), while seed 1, the one run here, arrives at
-// 0.0351 s (-12.2 %; 0.0344 s, -14 %, before the pressure stopped turning fibers), too
-// close to 15 % for a bound that rounding must not cross. The front
-// runs ahead of the paper's because the resin behind it is short of particles over its
-// last few millimetres (a known defect: those particles count as free surface, so no
-// pressure pulls them together). Seeds 1-4 arrive at 0.0351, 0.0358, 0.0360, 0.0355 s
-// (before: 0.0344, 0.0351, 0.0363, 0.0354 s; 0.0336-0.0344 s with the earlier Courant
-// 0.2-0.3 and pnd_relaxation 0.01).
+// The bound is the issue's 15 %. The issue sets it for the median of 25 runs (-12.2 %,
+// bench_t_bifurcation --areas); seed 1, the one run here, arrives at 0.0351 s (-12.2 %).
+// It was 20 % while seed 1 arrived at 0.0344 s (-14 %), too close to 15 % for a bound
+// that rounding must not cross; since the pressure stopped turning fibers seeds 1-4
+// arrive at 0.0351, 0.0358, 0.0360, 0.0355 s (before: 0.0344, 0.0351, 0.0363, 0.0354 s).
+// The front runs ahead of the paper's because the resin behind it is short of particles
+// over its last few millimetres (a known defect: those particles count as free surface,
+// so no pressure pulls them together).
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -29,7 +28,7 @@ TEST(TBifurcation, FrontReachesTheBottomWallNearThePapersTime) {
     if (name == "front_at_bottom") frontAtBottom = t;
   std::printf("t-bifurcation: front at the bottom wall at %.4f s (paper 0.04 s), %zu fibers, %ld steps\n",
               frontAtBottom, s.fibers, s.steps);
-  EXPECT_NEAR(frontAtBottom, 0.04, 0.20 * 0.04);
+  EXPECT_NEAR(frontAtBottom, 0.04, 0.15 * 0.04);
   EXPECT_LT(s.fullAt, 0.0);  // far from full yet
   EXPECT_GT(s.fibers, 20u);
 }
