@@ -21,11 +21,28 @@ class CholmodSolver final : public LinearSolver {
  public:
   CholmodSolver() { llt_.cholmod().print = 0; }
   const char* name() const override { return "cholmod"; }
+  bool factorsMatrix() const override { return true; }
   SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
+    SolveReport report = factor(A);
+    if (report.ok) x = llt_.solve(b);
+    return report;
+  }
+  SolveReport solveColumns(const SparseMatrix& A, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
+                           bool sameMatrix) override {
+    SolveReport report;
+    report.iterations = 1;
+    if (!(sameMatrix && factored_)) report = factor(A);
+    if (report.ok) X = llt_.solve(B);
+    return report;
+  }
+
+ private:
+  // Factors A unless it is the matrix already factored.
+  SolveReport factor(const SparseMatrix& A) {
     if (!A.isCompressed()) {  // sameAsFactored reads compressed columns
       SparseMatrix compressed = A;
       compressed.makeCompressed();
-      return solve(compressed, b, x);
+      return factor(compressed);
     }
     SolveReport report;
     report.iterations = 1;
@@ -41,11 +58,9 @@ class CholmodSolver final : public LinearSolver {
       }
       factored_ = true;
     }
-    x = llt_.solve(b);
     return report;
   }
 
- private:
   Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower> llt_;
   // The lower triangle of the matrix llt_ holds the factor of: all that CHOLMOD reads
   // (given the whole matrix it copied and transposed both halves in every analysis and

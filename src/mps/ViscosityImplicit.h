@@ -13,13 +13,16 @@
 // are v + omega x d of three unknowns per fiber, and the system is the Galerkin restriction
 // P^T A P of the mass-weighted one (still symmetric positive definite; ../DESIGN notes:
 // without it the solve forgets the fiber and it never tumbles). The fiber's rigid motion is
-// compared with a neighbour's velocity at the neighbour's place (not at the fiber particle's
-// centre), so rigid motion of fiber and fluid together costs nothing and the shear of the
-// fluid beside a fiber has a lever arm and turns it (a line of centres has none).
+// compared with a neighbour's velocity at a lever point near the fiber particle (see
+// FiberSet::lever), so the shear of the fluid beside a fiber has an arm to turn it (a line
+// of centres has none). Only the rotations couple x and y: a direct solver factors the one
+// matrix K of both layers and iterates on the rotations (ViscosityImplicitFibers.cpp); an
+// iterative one gets the whole matrix.
 #include <array>
 #include <vector>
 
 #include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 
 #include "core/FiberSet.h"
 #include "core/Parallel.h"
@@ -78,7 +81,17 @@ class ImplicitViscosity {
   MatrixEntries triplets_;
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
   std::vector<std::array<double, 3>> fiberWallRight_;  // per fiber particle, see assembleWithFibers
-  SparseMatrix matrix_;
+  SparseMatrix matrix_;  // with fibers: K, one layer
+  // With fibers (see ViscosityImplicitFibers.cpp): the rotations' coupling to the x and y
+  // layers, their own block's factor, and the block Gauss-Seidel state.
+  MatrixEntries rotationX_, rotationY_, rotationBlock_;
+  SparseMatrix couplingX_, couplingY_, rotationMatrix_;
+  SparseMatrix coupledMatrix_;  // the whole system, for an iterative solver
+  Eigen::SimplicialLDLT<SparseMatrix> rotationFactor_;
+  Eigen::MatrixXd layerRhs_, layerB_, layerWork_, layerSolution_, searchLayers_;
+  Eigen::VectorXd rotationRhs_, rotationB_, rotation_, halfLength_;
+  double rotationTolerance_ = 1e-4;  // see solveWithFibers
+  int maxRotationIterations_ = 200;
   // Without fibers: one system per component. With fibers: one system of all unknowns
   // in rhs_[0] / solution_[0].
   Eigen::VectorXd rhs_[2], solution_[2], b_;

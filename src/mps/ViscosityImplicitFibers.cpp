@@ -1,10 +1,24 @@
 // The implicit viscous predictor with fibers kept rigid inside the solve (see the header).
-// Unknowns: (u_x, u_y) of each movable non-fiber particle, then (v_x, v_y, omega) of each
+// Unknowns: (u_x, u_y) of each movable non-fiber particle and (v_x, v_y, omega) of each
 // fiber. Every neighbour pair (i, j) adds c w beta |a_i - a_j|^2 to the dissipation, where
 // a is the velocity of the pair's end point: the particle velocity for fluid, the fiber's
 // rigid velocity at a lever's length from the fiber particle towards the other particle,
 // the prescribed velocity for a wall. The matrix is the mass term plus the sum of these
 // squares, so it is symmetric positive definite by construction.
+//
+// Only the rotations couple x and y. With the unknowns as [x layer, y layer, rotations]
+// (a layer: the fluid particles' component, then the fibers' translation) the matrix is
+//   [ K    0    Bx ]
+//   [ 0    K    By ]     one K for both layers
+//   [ Bx'  By'  D  ]
+// A direct solver factors K alone and the rotations are found by conjugate gradients on
+// their Schur complement S = D - Bx' K^-1 Bx - By' K^-1 By, preconditioned by D, one solve
+// of both layers per iteration. Factoring the whole matrix cost five times as much (33
+// against 6.8 MFlop with 153 fibers in the T-bifurcation: the rotations join the two layers
+// everywhere, so no ordering keeps them apart); the iterations start from the last solve's
+// rotations and take 2-4 solves of K there. T-bifurcation fill, seed 1, 2 threads: 88 s
+// before, 74.5 s after (predictor 52.6 s to 37.7 s), peak memory 147 to 99 MiB.
+
 #include <array>
 
 #include "mps/NoSlip.h"
@@ -12,16 +26,6 @@
 
 namespace fibermps {
 namespace {
-
-// A component of an end-point velocity as a combination of at most two unknowns.
-struct Row {
-  std::array<int, 2> col{-1, -1};
-  std::array<double, 2> coef{0.0, 0.0};
-};
-struct EndPoint {
-  Row x, y;
-  bool fixed = false;  // a wall: its velocity is data, not unknowns
-};
 
 }  // namespace
 
@@ -34,11 +38,11 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   particleOf_.clear();
   for (int i = 0; i < n; ++i) {
     if (particles.kind[i] != ParticleKind::Fluid) continue;
-    unknownOf_[i] = 2 * static_cast<int>(particleOf_.size());
+    unknownOf_[i] = static_cast<int>(particleOf_.size());
     particleOf_.push_back(i);
   }
-  const int fiberBase = 2 * static_cast<int>(particleOf_.size());
-  const int size = fiberBase + 3 * fiberCount;
+  const int fiberBase = static_cast<int>(particleOf_.size());  // layer index of fiber 0's translation
+  const int layer = fiberBase + fiberCount;
   const double rho = fluidDensity_, rhoFiber = fibers.density, mu = nu * rho;
   const double dt = dt_;
   const double c = dt * mu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
@@ -51,71 +55,83 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     const Fiber& f = fibers.fibers[particles.fiberId[i]];
     return Vec2(fibers.offset(f, particles.id[i] - f.firstId) + (reach / r.norm()) * r);
   };
+  // An end point's velocity, per component: at most one layer unknown (coefficient 1, the
+  // same in x and y) plus at most one rotation (coefficient -d_y in x, d_x in y).
+  struct EndPoint {
+    int layer = -1, rotation = -1;  // -1: none
+    Vec2 arm = Vec2::Zero();        // (-d_y, d_x)
+    bool fixed = false;             // a wall: its velocity is data, not unknowns
+  };
   const auto endPoint = [&](int i, const Vec2& towardsOther) {
     EndPoint e;
     if (particles.kind[i] == ParticleKind::Fluid) {
-      e.x.col[0] = unknownOf_[i];
-      e.x.coef[0] = 1.0;
-      e.y.col[0] = unknownOf_[i] + 1;
-      e.y.coef[0] = 1.0;
+      e.layer = unknownOf_[i];
     } else if (particles.kind[i] == ParticleKind::Fiber) {
-      const int base = fiberBase + 3 * particles.fiberId[i];
+      const int f = particles.fiberId[i];
       const Vec2 d = lever(i, towardsOther);  // a = v + omega (-d_y, d_x)
-      e.x.col = {base, base + 2};
-      e.x.coef = {1.0, -d.y()};
-      e.y.col = {base + 1, base + 2};
-      e.y.coef = {1.0, d.x()};
+      e.layer = fiberBase + f;
+      e.rotation = f;
+      e.arm = Vec2(-d.y(), d.x());
     } else {
       e.fixed = true;
     }
     return e;
   };
 
-  Eigen::VectorXd& b = rhs_[0];
-  Eigen::VectorXd& x = solution_[0];
-  b.setZero(size);
-  x.resize(size);
+  layerRhs_.setZero(layer, 2);
+  layerSolution_.resize(layer, 2);
+  rotationRhs_.setZero(fiberCount);
+  rotation_.resize(fiberCount);
   triplets_.clear();
-  // Mass term and right-hand side (per unit volume l0^2 x depth).
-  for (std::size_t row = 0; row < particleOf_.size(); ++row) {
+  // Mass terms and right-hand sides (per unit volume l0^2 x depth).
+  for (int row = 0; row < fiberBase; ++row) {
     const int i = particleOf_[row];
     const Vec2 rhs = particles.velocity[i] + dt * gravity;
-    const int u = 2 * static_cast<int>(row);
-    triplets_.emplace_back(u, u, rho);
-    triplets_.emplace_back(u + 1, u + 1, rho);
-    b[u] = rho * rhs.x();
-    b[u + 1] = rho * rhs.y();
-    x[u] = particles.velocity[i].x();
-    x[u + 1] = particles.velocity[i].y();
+    triplets_.emplace_back(row, row, rho);
+    layerRhs_.row(row) = rho * rhs.transpose();
+    layerSolution_.row(row) = particles.velocity[i].transpose();
   }
   for (int f = 0; f < fiberCount; ++f) {
     const Fiber& fiber = fibers.fibers[f];
-    const int base = fiberBase + 3 * f;
     const double mass = rhoFiber * fiber.count;
     const double inertia = fibers.inertia(fiber) / (nb.kernel.l0 * nb.kernel.l0);
-    triplets_.emplace_back(base, base, mass);
-    triplets_.emplace_back(base + 1, base + 1, mass);
-    triplets_.emplace_back(base + 2, base + 2, inertia);
+    triplets_.emplace_back(fiberBase + f, fiberBase + f, mass);
+    triplets_.emplace_back(layer + f, layer + f, inertia);  // D, see below
     const Vec2 fiberGravity = gravity + fiberGravity_;
-    b[base] = mass * (fiber.velocity.x() + dt * fiberGravity.x());
-    b[base + 1] = mass * (fiber.velocity.y() + dt * fiberGravity.y());
-    b[base + 2] = inertia * fiber.angularVelocity;
-    x[base] = fiber.velocity.x();
-    x[base + 1] = fiber.velocity.y();
-    x[base + 2] = fiber.angularVelocity;
+    layerRhs_.row(fiberBase + f) = mass * (fiber.velocity + dt * fiberGravity).transpose();
+    rotationRhs_[f] = inertia * fiber.angularVelocity;
+    layerSolution_.row(fiberBase + f) = fiber.velocity.transpose();
+    rotation_[f] = fiber.angularVelocity;
   }
   // Pair terms: each pair once (from its lower index, or from the movable side of a wall),
-  // gathered in parallel in particle order. A wall's velocity goes to the right-hand side
-  // of i's own unknowns: its fluid rows directly, its fiber's rows through fiberWallRight_
-  // (the particles of one fiber may be in different threads' blocks).
-  using Triplet = MatrixEntry;
-  const auto addSquare = [](const Row& row, double weight, std::vector<Triplet>& out) {
+  // gathered in parallel in particle order, the blocks told apart by their index ranges:
+  // K (row, col < layer), Bx (row < layer, col = layer + f), By (row < layer,
+  // col = layer + fiberCount + f), D (row = layer + f, col = layer + g). A wall's velocity
+  // goes to the right-hand side of i's own unknowns: a fluid particle's rows directly, a
+  // fiber's through fiberWallRight_ (the particles of one fiber may be in different
+  // threads' blocks).
+  const auto addPair = [&](const EndPoint& a, const EndPoint* e, double weight, std::vector<MatrixEntry>& out) {
+    // |a - e|^2 summed over x and y: layer terms are the same in both components.
+    const int la[2] = {a.layer, e ? e->layer : -1};
+    const double sign[2] = {1.0, -1.0};
     for (int p = 0; p < 2; ++p)
       for (int q = 0; q < 2; ++q)
-        if (row.col[p] >= 0 && row.col[q] >= 0) out.emplace_back(row.col[p], row.col[q], weight * row.coef[p] * row.coef[q]);
+        if (la[p] >= 0 && la[q] >= 0) out.emplace_back(la[p], la[q], weight * sign[p] * sign[q]);
+    const int ro[2] = {a.rotation, e ? e->rotation : -1};
+    const Vec2 arm[2] = {a.arm, e ? Vec2(-e->arm) : Vec2::Zero()};  // signed by the pair's side
+    for (int p = 0; p < 2; ++p) {
+      if (ro[p] < 0) continue;
+      for (int q = 0; q < 2; ++q) {
+        if (la[q] >= 0) {
+          out.emplace_back(la[q], layer + ro[p], weight * sign[q] * arm[p].x());
+          out.emplace_back(la[q], layer + fiberCount + ro[p], weight * sign[q] * arm[p].y());
+        }
+        if (ro[q] >= 0) out.emplace_back(layer + ro[p], layer + ro[q], weight * arm[p].dot(arm[q]));
+      }
+    }
   };
   fiberWallRight_.assign(n, {0.0, 0.0, 0.0});
-  appendRows(n, rowBuffers_, triplets_, nullptr, [&](int i, std::vector<Triplet>& out) {
+  appendRows(n, rowBuffers_, triplets_, nullptr, [&](int i, std::vector<MatrixEntry>& out) {
     if (!isMovable(particles.kind[i])) return;
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double, double w) {
       const bool wall = !isMovable(particles.kind[j]);
@@ -125,87 +141,192 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
       if (weight == 0.0) return;
       const EndPoint a = endPoint(i, r);
       if (wall) {
-        addSquare(a.x, weight, out);
-        addSquare(a.y, weight, out);
+        addPair(a, nullptr, weight, out);
         const Vec2 right = weight * particles.velocity[j];  // times a's coefficients
         if (particles.kind[i] == ParticleKind::Fluid) {
-          b[a.x.col[0]] += right.x();
-          b[a.y.col[0]] += right.y();
+          layerRhs_(a.layer, 0) += right.x();
+          layerRhs_(a.layer, 1) += right.y();
         } else {
           std::array<double, 3>& f = fiberWallRight_[i];
           f[0] += right.x();
           f[1] += right.y();
-          f[2] += right.x() * a.x.coef[1] + right.y() * a.y.coef[1];
+          f[2] += right.dot(a.arm);
         }
         return;
       }
       const EndPoint e = endPoint(j, Vec2(-r));
-      // (a_i - a_j) as one combination of up to four unknowns per component.
-      for (int component = 0; component < 2; ++component) {
-        const Row& ri = component == 0 ? a.x : a.y;
-        const Row& rj = component == 0 ? e.x : e.y;
-        std::array<int, 4> col{ri.col[0], ri.col[1], rj.col[0], rj.col[1]};
-        std::array<double, 4> coef{ri.coef[0], ri.coef[1], -rj.coef[0], -rj.coef[1]};
-        for (int p = 0; p < 4; ++p)
-          for (int q = 0; q < 4; ++q)
-            if (col[p] >= 0 && col[q] >= 0) out.emplace_back(col[p], col[q], weight * coef[p] * coef[q]);
-      }
+      addPair(a, &e, weight, out);
     });
   });
   for (int i = 0; i < n; ++i) {
     if (particles.kind[i] != ParticleKind::Fiber) continue;
-    const int base = fiberBase + 3 * particles.fiberId[i];
-    for (int k = 0; k < 3; ++k) b[base + k] += fiberWallRight_[i][k];
+    const int f = particles.fiberId[i];
+    layerRhs_(fiberBase + f, 0) += fiberWallRight_[i][0];
+    layerRhs_(fiberBase + f, 1) += fiberWallRight_[i][1];
+    rotationRhs_[f] += fiberWallRight_[i][2];
   }
-  matrix_.resize(size, size);
+  // Sort the stream into its blocks.
+  for (MatrixEntries* block : {&rotationX_, &rotationY_, &rotationBlock_}) block->clear();
+  std::size_t kept = 0;
+  for (const MatrixEntry& t : triplets_) {
+    if (t.r >= layer)
+      rotationBlock_.emplace_back(t.r - layer, t.c - layer, t.v);
+    else if (t.c >= layer + fiberCount)
+      rotationY_.emplace_back(t.r, t.c - layer - fiberCount, t.v);
+    else if (t.c >= layer)
+      rotationX_.emplace_back(t.r, t.c - layer, t.v);
+    else
+      triplets_[kept++] = t;
+  }
+  triplets_.resize(kept);
+  matrix_.resize(layer, layer);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  couplingX_.resize(layer, fiberCount);
+  couplingX_.setFromTriplets(rotationX_.begin(), rotationX_.end());
+  couplingY_.resize(layer, fiberCount);
+  couplingY_.setFromTriplets(rotationY_.begin(), rotationY_.end());
+  rotationMatrix_.resize(fiberCount, fiberCount);
+  rotationMatrix_.setFromTriplets(rotationBlock_.begin(), rotationBlock_.end());
+  rotationFactor_.compute(rotationMatrix_);
+  if (!solver_->factorsMatrix()) {
+    // An iterative solver gains nothing from the split (each K solve would be a new
+    // iteration): it gets the whole matrix, [K 0 Bx; 0 K By; Bx' By' D].
+    triplets_.clear();
+    for (int col = 0; col < layer; ++col)
+      for (SparseMatrix::InnerIterator it(matrix_, col); it; ++it) {
+        triplets_.emplace_back(it.row(), col, it.value());
+        triplets_.emplace_back(layer + it.row(), layer + col, it.value());
+      }
+    for (int f = 0; f < fiberCount; ++f) {
+      for (SparseMatrix::InnerIterator it(couplingX_, f); it; ++it) {
+        triplets_.emplace_back(it.row(), 2 * layer + f, it.value());
+        triplets_.emplace_back(2 * layer + f, it.row(), it.value());
+      }
+      for (SparseMatrix::InnerIterator it(couplingY_, f); it; ++it) {
+        triplets_.emplace_back(layer + it.row(), 2 * layer + f, it.value());
+        triplets_.emplace_back(2 * layer + f, layer + it.row(), it.value());
+      }
+      for (SparseMatrix::InnerIterator it(rotationMatrix_, f); it; ++it)
+        triplets_.emplace_back(2 * layer + it.row(), 2 * layer + f, it.value());
+    }
+    coupledMatrix_.resize(2 * layer + fiberCount, 2 * layer + fiberCount);
+    coupledMatrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  }
+  // A rotation counts as settled when it changes the velocity at the fiber's ends by less
+  // than a part in rotationTolerance_ of the fastest velocity in the solve.
+  halfLength_.resize(fiberCount);
+  for (int f = 0; f < fiberCount; ++f) halfLength_[f] = 0.5 * fibers.length(fibers.fibers[f]) + reach;
 }
 
 ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particles, const std::vector<Vec2>* extra) {
   const FiberSet& fibers = *assembledFibers_;
   const int n = static_cast<int>(particles.size());
-  const int fiberBase = 2 * static_cast<int>(particleOf_.size());
+  const int fiberBase = static_cast<int>(particleOf_.size());
+  const int fiberCount = static_cast<int>(fibers.size());
   const double rho = fluidDensity_, dt = dt_;
-  Eigen::VectorXd& b = b_;
-  Eigen::VectorXd& x = solution_[0];
-  b = rhs_[0];
+  layerB_ = layerRhs_;
+  rotationB_ = rotationRhs_;
   if (extra) {
-    for (std::size_t row = 0; row < particleOf_.size(); ++row) {
-      const Vec2& a = (*extra)[particleOf_[row]];
-      b[2 * row] += rho * dt * a.x();
-      b[2 * row + 1] += rho * dt * a.y();
-    }
+    for (int row = 0; row < fiberBase; ++row) layerB_.row(row) += (rho * dt) * (*extra)[particleOf_[row]].transpose();
     // an extra force density rho a_i on each fiber particle (a pressure gradient)
     for (int i = 0; i < n; ++i) {
       if (particles.kind[i] != ParticleKind::Fiber) continue;
-      const Fiber& f = fibers.fibers[particles.fiberId[i]];
-      const Vec2 d = fibers.offset(f, particles.id[i] - f.firstId);
+      const int f = particles.fiberId[i];
+      const Fiber& fiber = fibers.fibers[f];
+      const Vec2 d = fibers.offset(fiber, particles.id[i] - fiber.firstId);
       const Vec2 force = rho * (*extra)[i];
-      const int base = fiberBase + 3 * particles.fiberId[i];
-      b[base] += dt * force.x();
-      b[base + 1] += dt * force.y();
-      b[base + 2] += dt * (d.x() * force.y() - d.y() * force.x());
+      layerB_.row(fiberBase + f) += dt * force.transpose();
+      rotationB_[f] += dt * (d.x() * force.y() - d.y() * force.x());
     }
   }
   ImplicitViscosityReport report;
-  const SolveReport r = solver_->solve(matrix_, b, x);
-  report.iterations = r.iterations;
   report.rigidFibers = fibers.size();
-  if (!r.ok) {
-    report.ok = false;
-    report.message = "implicit viscosity with rigid fibers: " + r.message;
+  bool factored = false;
+  // K X = B, the layers' solve: factored (or iterated) once per assembled matrix.
+  const auto solveLayers = [&](const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) {
+    const SolveReport r = solver_->solveColumns(matrix_, rhs, solution, factored);
+    factored = true;
+    report.iterations += r.iterations;
+    if (!r.ok) {
+      report.ok = false;
+      report.message = "implicit viscosity with rigid fibers: " + r.message;
+    }
+    return r.ok;
+  };
+  if (!solver_->factorsMatrix()) {
+    const int layer = static_cast<int>(layerB_.rows());
+    Eigen::VectorXd b(2 * layer + fiberCount), x(2 * layer + fiberCount);
+    b << layerB_.col(0), layerB_.col(1), rotationB_;
+    x << layerSolution_.col(0), layerSolution_.col(1), rotation_;
+    const SolveReport r = solver_->solve(coupledMatrix_, b, x);
+    report.iterations = r.iterations;
+    if (!r.ok) {
+      report.ok = false;
+      report.message = "implicit viscosity with rigid fibers: " + r.message;
+      return report;
+    }
+    layerSolution_.col(0) = x.head(layer);
+    layerSolution_.col(1) = x.segment(layer, layer);
+    rotation_ = x.tail(fiberCount);
+  } else {
+  // Conjugate gradients on the rotations' Schur complement S = D - Bx' K^-1 Bx - By' K^-1 By,
+  // preconditioned by D, from the last solve's rotations; the layers' solution is kept equal
+  // to K^-1 (b - B omega) along the way, one K solve (both layers) per iteration.
+  const auto couple = [&](const Eigen::VectorXd& omega, Eigen::MatrixXd& out) {
+    out.resize(couplingX_.rows(), 2);
+    out.col(0) = couplingX_ * omega;
+    out.col(1) = couplingY_ * omega;
+  };
+  const auto torque = [&](const Eigen::MatrixXd& layers) -> Eigen::VectorXd {
+    return couplingX_.transpose() * layers.col(0) + couplingY_.transpose() * layers.col(1);
+  };
+  couple(rotation_, layerWork_);
+  layerWork_ = layerB_ - layerWork_;
+  if (!solveLayers(layerWork_, layerSolution_)) return report;
+  Eigen::VectorXd residual = rotationB_ - torque(layerSolution_) - rotationMatrix_ * rotation_;
+  Eigen::VectorXd z = rotationFactor_.solve(residual), direction, product;
+  double rz = residual.dot(z), rzLast = 0.0;
+  // D^-1 r is the rotations' next correction, near enough (D^-1 S has its eigenvalues in
+  // (0, 1], about [0.5, 1] here): done when it moves the fibers' ends by less than a part
+  // in rotationTolerance_ of the fastest velocity in the solve.
+  const auto settled = [&] {
+    double size = 0.0;
+    for (int f = 0; f < fiberCount; ++f) size = std::max(size, std::abs(z[f]) * halfLength_[f]);
+    return !(size > rotationTolerance_ * layerSolution_.cwiseAbs().maxCoeff());  // NaN too: the step's checks catch it
+  };
+  for (int iteration = 0; !settled(); ++iteration) {
+    if (iteration == maxRotationIterations_) {
+      report.ok = false;
+      report.message = "implicit viscosity with rigid fibers: the fiber rotations did not settle in " +
+                       std::to_string(iteration) + " iterations";
+      return report;
+    }
+    direction = iteration == 0 ? z : Eigen::VectorXd(z + (rz / rzLast) * direction);
+    couple(direction, layerWork_);
+    searchLayers_.setZero(layerWork_.rows(), 2);
+    if (!solveLayers(layerWork_, searchLayers_)) return report;
+    product = rotationMatrix_ * direction - torque(searchLayers_);
+    const double alpha = rz / direction.dot(product);
+    rotation_ += alpha * direction;
+    layerSolution_ -= alpha * searchLayers_;
+    residual -= alpha * product;
+    z = rotationFactor_.solve(residual);
+    rzLast = rz;
+    rz = residual.dot(z);
+  }
   }
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
     if (particles.kind[i] == ParticleKind::Fluid) {
-      particles.velocity[i] = Vec2(x[unknownOf_[i]], x[unknownOf_[i] + 1]);
+      const int row = unknownOf_[i];
+      particles.velocity[i] = Vec2(layerSolution_(row, 0), layerSolution_(row, 1));
     } else {
       const int f = particles.fiberId[i];
       const Fiber& fiber = fibers.fibers[f];
       const Vec2 d = fibers.offset(fiber, particles.id[i] - fiber.firstId);
-      const int base = fiberBase + 3 * f;  // the fiber's (v_x, v_y, omega)
-      particles.velocity[i] = Vec2(x[base], x[base + 1]) + x[base + 2] * Vec2(-d.y(), d.x());
+      particles.velocity[i] = Vec2(layerSolution_(fiberBase + f, 0), layerSolution_(fiberBase + f, 1)) +
+                              rotation_[f] * Vec2(-d.y(), d.x());
     }
   }
   return report;

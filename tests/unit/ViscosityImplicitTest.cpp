@@ -1,0 +1,171 @@
+// The implicit viscous solve with rigid fibers: CHOLMOD's split solve (one factor of K for
+// both layers, conjugate gradients on the fibers' rotations) against the whole coupled
+// matrix solved by conjugate gradients to round-off.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <random>
+
+#include "core/CellGrid.h"
+#include "core/FiberSet.h"
+#include "mps/ViscosityImplicit.h"
+
+namespace fibermps {
+namespace {
+
+constexpr double kL0 = 1e-3;
+
+// Resin in Couette shear (100 1/s, with noise) in a box of walls (3 layers) that move with
+// it, and four fibers: along x, along y, at 45 deg, and one lying l0 above the first
+// (fiber-fiber pairs), the first 1.5 l0 above the bottom wall.
+struct ShearedFibers {
+  ParticleSet particles;
+  FiberSet fibers;
+  Domain domain;
+  Kernel kernel = makeKernel(kL0, 2.1);
+  NeighbourList list;
+  ShearedFibers() {
+    fibers.density = 2540;
+    fibers.spacing = kL0;
+    const struct { Vec2 centre; double angle; } placed[] = {
+        {{6.5e-3, 1.5e-3}, 0.0}, {{14.5e-3, 7e-3}, 0.5 * M_PI}, {{8e-3, 9e-3}, 0.25 * M_PI}, {{6.5e-3, 2.5e-3}, 0.0}};
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> noise(-0.02, 0.02);
+    const auto flow = [&](const Vec2& p) { return Vec2(100.0 * p.y() + noise(rng), noise(rng)); };
+    for (const auto& f : placed) {
+      Fiber fiber;
+      fiber.firstId = static_cast<int>(particles.size());
+      fiber.count = 4;
+      fiber.centre = f.centre;
+      fiber.angle = f.angle;
+      fiber.velocity = flow(f.centre);
+      fiber.angularVelocity = -50.0;
+      const int id = static_cast<int>(fibers.size());
+      fibers.fibers.push_back(fiber);
+      for (int k = 0; k < 4; ++k) {
+        const Vec2 p = f.centre + fibers.offset(fiber, k);
+        particles.add(p, ParticleKind::Fiber, fiber.velocity + fiber.angularVelocity * Vec2(-(p - f.centre).y(), (p - f.centre).x()), id);
+      }
+    }
+    const std::size_t fiberParticles = particles.size();
+    for (int j = -3; j < 17; ++j)
+      for (int i = -3; i < 23; ++i) {
+        const Vec2 p((i + 0.5) * kL0, (j + 0.5) * kL0);
+        const int depth = std::max({-j, j - 13, -i, i - 19});  // > 0: in the wall, 3 layers
+        if (depth > 0) {
+          particles.add(p, depth == 1 ? ParticleKind::Wall : ParticleKind::DummyWall, Vec2(100.0 * std::clamp(p.y(), 0.0, 14 * kL0), 0));
+          continue;
+        }
+        bool covered = false;
+        for (std::size_t q = 0; q < fiberParticles; ++q) covered |= (particles.position[q] - p).norm() < 0.7 * kL0;
+        if (!covered) particles.add(p, ParticleKind::Fluid, flow(p));
+      }
+    findNeighbours();
+  }
+  void findNeighbours() {
+    CellGrid grid;
+    grid.build(particles.position, domain, kernel.re);
+    grid.findNeighbours(particles.position, domain, kernel.re, list);
+  }
+  Neighbourhood neighbourhood() const { return {particles.position, list, kernel, domain}; }
+};
+
+double fastest(const std::vector<Vec2>& v) {
+  double m = 0.0;
+  for (const Vec2& x : v) m = std::max(m, x.norm());
+  return m;
+}
+
+}  // namespace
+
+TEST(ImplicitViscosity, SplitSolveWithFibersMatchesTheCoupledMatrix) {
+  ShearedFibers scene;
+  const double nu = 200.0 / 900.0, dt = 4.5e-4;  // nu dt / l0^2 = 100, as in the molds
+  std::vector<Vec2> extra(scene.particles.size());
+  for (std::size_t i = 0; i < extra.size(); ++i)  // a pressure-like push that varies along the fibers
+    extra[i] = Vec2(200.0 * std::sin(900.0 * scene.particles.position[i].y()), -150.0);
+  std::vector<Vec2> velocity[2];
+  const char* solvers[2] = {"cholmod", "cg"};
+  for (int s = 0; s < 2; ++s) {
+    ParticleSet particles = scene.particles;
+    ImplicitViscosity viscosity(solvers[s], 1e-13, 100000);
+    viscosity.setFibers(&scene.fibers, 900.0);
+    viscosity.assemble(particles, scene.neighbourhood(), nu, Vec2::Zero(), dt);
+    ASSERT_TRUE(viscosity.solve(particles).ok) << solvers[s];
+    const ImplicitViscosityReport report = viscosity.solve(particles, &extra);  // a second solve, as Uzawa does
+    ASSERT_TRUE(report.ok) << report.message;
+    EXPECT_EQ(report.rigidFibers, 4u);
+    velocity[s] = particles.velocity;
+  }
+  const double scale = fastest(velocity[1]);
+  // The fibers turn, and their turning is far above the tolerance asked for here.
+  for (int f = 0; f < 4; ++f) {
+    const Vec2 spread = velocity[1][4 * f + 3] - velocity[1][4 * f];
+    EXPECT_GT(spread.norm(), 1e-2 * scale) << "fiber " << f;
+  }
+  // The rotations settle to 1e-4 of the fastest velocity at the fibers' ends (D^-1 r, which
+  // can underestimate the error by up to 2x): 1e-3 holds with a margin.
+  double worst = 0.0;
+  for (std::size_t i = 0; i < velocity[0].size(); ++i) worst = std::max(worst, (velocity[0][i] - velocity[1][i]).norm());
+  EXPECT_LT(worst, 1e-3 * scale);
+}
+
+TEST(ImplicitViscosity, UniformFlowCarriesFibersWithoutTurningThem) {
+  // Everything, walls included, moves at one velocity: no pair dissipates, so the solve must
+  // return that velocity everywhere and turn no fiber (a sign slip in the rotations'
+  // coupling to either layer, or in a wall's share of the right-hand side, shows here).
+  ShearedFibers scene;
+  const Vec2 uniform(0.3, -0.2);
+  for (Vec2& v : scene.particles.velocity) v = uniform;
+  for (Fiber& f : scene.fibers.fibers) {
+    f.velocity = uniform;
+    f.angularVelocity = 0.0;
+  }
+  for (const char* solver : {"cholmod", "cg"}) {
+    ParticleSet particles = scene.particles;
+    ImplicitViscosity viscosity(solver, 1e-13, 100000);
+    viscosity.setFibers(&scene.fibers, 900.0);
+    viscosity.assemble(particles, scene.neighbourhood(), 200.0 / 900.0, Vec2::Zero(), 4.5e-4);
+    ASSERT_TRUE(viscosity.solve(particles).ok) << solver;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      EXPECT_LT((particles.velocity[i] - uniform).norm(), 1e-9 * uniform.norm()) << solver << " particle " << i;
+  }
+}
+
+TEST(ImplicitViscosity, SolveCommutesWithAQuarterTurnOfTheScene) {
+  // The same scene turned by 90 deg (positions, velocities, fibers, walls): the solution must
+  // be the first one turned. x and y reach the rotations through different blocks (Bx, By),
+  // so a slip in either, or in a lever's arm, breaks the symmetry.
+  const auto turn = [](const Vec2& v) { return Vec2(-v.y(), v.x()); };
+  ShearedFibers scenes[2];
+  ParticleSet& turned = scenes[1].particles;
+  for (std::size_t i = 0; i < turned.size(); ++i) {
+    turned.position[i] = turn(turned.position[i]);
+    turned.velocity[i] = turn(turned.velocity[i]);
+  }
+  for (Fiber& f : scenes[1].fibers.fibers) {
+    f.centre = turn(f.centre);
+    f.velocity = turn(f.velocity);
+    f.angle += 0.5 * M_PI;
+  }
+  scenes[1].findNeighbours();
+  for (const char* solver : {"cholmod", "cg"}) {
+    std::vector<Vec2> velocity[2];
+    for (int s = 0; s < 2; ++s) {
+      ParticleSet particles = scenes[s].particles;
+      ImplicitViscosity viscosity(solver, 1e-13, 100000);
+      viscosity.setFibers(&scenes[s].fibers, 900.0);
+      viscosity.assemble(particles, scenes[s].neighbourhood(), 200.0 / 900.0, Vec2::Zero(), 4.5e-4);
+      ASSERT_TRUE(viscosity.solve(particles).ok) << solver;
+      velocity[s] = particles.velocity;
+    }
+    const double scale = fastest(velocity[0]);
+    const double tolerance = std::string(solver) == "cg" ? 1e-8 : 1e-3;  // CG to 1e-13; rotations to 1e-4
+    for (std::size_t i = 0; i < velocity[0].size(); ++i)
+      EXPECT_LT((velocity[1][i] - turn(velocity[0][i])).norm(), tolerance * scale) << solver << " particle " << i;
+  }
+}
+
+}  // namespace fibermps
