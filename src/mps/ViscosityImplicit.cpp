@@ -10,6 +10,7 @@ ImplicitViscosity::ImplicitViscosity(const std::string& solver, double tolerance
 void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourhood& nb, double nu,
                                  const Vec2& gravity, double dt) {
   dt_ = dt;
+  matrixSolved_ = false;
   assembledFibers_ = fibers_ && !fibers_->empty() ? fibers_ : nullptr;
   if (assembledFibers_)
     assembleWithFibers(particles, nb, nu, gravity);
@@ -42,7 +43,8 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
   }
   const int m = static_cast<int>(particleOf_.size());
   const double c = dt_ * nu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
-  for (Eigen::VectorXd* v : {&rhs_[0], &rhs_[1], &solution_[0], &solution_[1]}) v->resize(m);
+  layerRhs_.resize(m, 2);
+  layerSolution_.resize(m, 2);
   triplets_.clear();
   appendRows(m, rowBuffers_, triplets_, nullptr, [&](int row, std::vector<MatrixEntry>& out) {
     const int i = particleOf_[row];
@@ -60,10 +62,8 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
       }
     });
     out.emplace_back(row, row, diagonal);
-    rhs_[0][row] = rhs.x();
-    rhs_[1][row] = rhs.y();
-    solution_[0][row] = particles.velocity[i].x();
-    solution_[1][row] = particles.velocity[i].y();
+    layerRhs_.row(row) = rhs.transpose();
+    layerSolution_.row(row) = particles.velocity[i].transpose();
   });
   matrix_.resize(m, m);
   matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
@@ -72,20 +72,19 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
 ImplicitViscosityReport ImplicitViscosity::solveFluid(ParticleSet& particles, const std::vector<Vec2>* extra) {
   const int m = static_cast<int>(particleOf_.size());
   ImplicitViscosityReport report;
-  for (int component = 0; component < 2; ++component) {
-    b_ = rhs_[component];
-    if (extra)
-      for (int row = 0; row < m; ++row) b_[row] += dt_ * (*extra)[particleOf_[row]][component];
-    const SolveReport r = solver_->solve(matrix_, b_, solution_[component]);
-    report.iterations += r.iterations;
-    if (!r.ok) {
-      report.ok = false;
-      report.message = "implicit viscosity: " + r.message;
-    }
+  layerB_ = layerRhs_;
+  if (extra)
+    for (int row = 0; row < m; ++row) layerB_.row(row) += dt_ * (*extra)[particleOf_[row]].transpose();
+  const SolveReport r = solver_->solveColumns(matrix_, layerB_, layerSolution_, matrixSolved_);
+  matrixSolved_ = true;
+  report.iterations = r.iterations;
+  if (!r.ok) {
+    report.ok = false;
+    report.message = "implicit viscosity: " + r.message;
   }
 #pragma omp parallel for schedule(static)
   for (int row = 0; row < m; ++row)
-    particles.velocity[particleOf_[row]] = Vec2(solution_[0][row], solution_[1][row]);
+    particles.velocity[particleOf_[row]] = Vec2(layerSolution_(row, 0), layerSolution_(row, 1));
   return report;
 }
 

@@ -81,20 +81,20 @@ class ImplicitViscosity {
   MatrixEntries triplets_;
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
   std::vector<std::array<double, 3>> fiberWallRight_;  // per fiber particle, see assembleWithFibers
-  SparseMatrix matrix_;  // with fibers: K, one layer
+  SparseMatrix matrix_;  // one layer's: K with fibers, both components' without
+  // Right-hand sides and solutions, one column per component (a layer: the fluid particles'
+  // velocity component, then with fibers the fibers' translation).
+  Eigen::MatrixXd layerRhs_, layerB_, layerWork_, layerSolution_, searchLayers_;
   // With fibers (see ViscosityImplicitFibers.cpp): the rotations' coupling to the x and y
   // layers, their own block's factor, and the block Gauss-Seidel state.
   MatrixEntries rotationX_, rotationY_, rotationBlock_;
   SparseMatrix couplingX_, couplingY_, rotationMatrix_;
   SparseMatrix coupledMatrix_;  // the whole system, for an iterative solver
   Eigen::SimplicialLDLT<SparseMatrix> rotationFactor_;
-  Eigen::MatrixXd layerRhs_, layerB_, layerWork_, layerSolution_, searchLayers_;
   Eigen::VectorXd rotationRhs_, rotationB_, rotation_, halfLength_;
   double rotationTolerance_ = 1e-4;  // see solveWithFibers
   int maxRotationIterations_ = 200;
-  // Without fibers: one system per component. With fibers: one system of all unknowns
-  // in rhs_[0] / solution_[0].
-  Eigen::VectorXd rhs_[2], solution_[2], b_;
+  bool matrixSolved_ = false;  // solved with since assemble(): a direct solver need not compare it
 };
 
 }  // namespace fibermps

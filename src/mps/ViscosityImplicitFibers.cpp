@@ -241,11 +241,10 @@ ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particle
   }
   ImplicitViscosityReport report;
   report.rigidFibers = fibers.size();
-  bool factored = false;
-  // K X = B, the layers' solve: factored (or iterated) once per assembled matrix.
+  // K X = B, the layers' solve: factored once per assembled matrix.
   const auto solveLayers = [&](const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) {
-    const SolveReport r = solver_->solveColumns(matrix_, rhs, solution, factored);
-    factored = true;
+    const SolveReport r = solver_->solveColumns(matrix_, rhs, solution, matrixSolved_);
+    matrixSolved_ = true;
     report.iterations += r.iterations;
     if (!r.ok) {
       report.ok = false;
