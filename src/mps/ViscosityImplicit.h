@@ -69,6 +69,10 @@ class ImplicitViscosity {
                           const Vec2& gravity);
   ImplicitViscosityReport solveFluid(ParticleSet& particles, const std::vector<Vec2>* extraAcceleration);
   ImplicitViscosityReport solveWithFibers(ParticleSet& particles, const std::vector<Vec2>* extraAcceleration);
+  // The fiber system from layerB_ / rotationB_ into layerSolution_ / rotation_: split (a
+  // direct solver) or whole (an iterative one). false: failed, report says why.
+  bool solveSplit(ImplicitViscosityReport& report);
+  bool solveWhole(ImplicitViscosityReport& report);
 
   const FiberSet* fibers_ = nullptr;
   const FiberSet* assembledFibers_ = nullptr;  // fibers_ when assemble() ran
@@ -86,14 +90,14 @@ class ImplicitViscosity {
   // velocity component, then with fibers the fibers' translation).
   Eigen::MatrixXd layerRhs_, layerB_, layerWork_, layerSolution_, searchLayers_;
   // With fibers (see ViscosityImplicitFibers.cpp): the rotations' coupling to the x and y
-  // layers, their own block's factor, and the block Gauss-Seidel state.
+  // layers (Bx, By), their own block D and its factor, and the rotations' iterate.
   MatrixEntries rotationX_, rotationY_, rotationBlock_;
   SparseMatrix couplingX_, couplingY_, rotationMatrix_;
   SparseMatrix coupledMatrix_;  // the whole system, for an iterative solver
   Eigen::SimplicialLDLT<SparseMatrix> rotationFactor_;
   Eigen::VectorXd rotationRhs_, rotationB_, rotation_, halfLength_;
-  double rotationTolerance_ = 1e-4;  // see solveWithFibers
-  int maxRotationIterations_ = 200;
+  static constexpr double kRotationTolerance = 1e-4;  // see solveWithFibers
+  static constexpr int kMaxRotationIterations = 200;
   bool matrixSolved_ = false;  // solved with since assemble(): a direct solver need not compare it
 };
 

@@ -16,8 +16,8 @@
 // of both layers per iteration. Factoring the whole matrix cost five times as much (33
 // against 6.8 MFlop with 153 fibers in the T-bifurcation: the rotations join the two layers
 // everywhere, so no ordering keeps them apart); the iterations start from the last solve's
-// rotations and take 2-4 solves of K there. T-bifurcation fill, seed 1, 2 threads: 88 s
-// before, 74.5 s after (predictor 52.6 s to 37.7 s), peak memory 147 to 99 MiB.
+// rotations and take 2-4 solves of K there. T-bifurcation fill, seed 1, 2 threads, medians
+// of 3: 104.4 s before, 71.8 and 76.6 s after (README, "Performance now").
 
 #include <array>
 
@@ -60,8 +60,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   struct EndPoint {
     int layer = -1, rotation = -1;  // -1: none
     Vec2 arm = Vec2::Zero();        // (-d_y, d_x)
-    bool fixed = false;             // a wall: its velocity is data, not unknowns
-  };
+  };  // a wall has neither: its velocity is data
   const auto endPoint = [&](int i, const Vec2& towardsOther) {
     EndPoint e;
     if (particles.kind[i] == ParticleKind::Fluid) {
@@ -72,8 +71,6 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
       e.layer = fiberBase + f;
       e.rotation = f;
       e.arm = Vec2(-d.y(), d.x());
-    } else {
-      e.fixed = true;
     }
     return e;
   };
@@ -213,7 +210,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     coupledMatrix_.setFromTriplets(triplets_.begin(), triplets_.end());
   }
   // A rotation counts as settled when it changes the velocity at the fiber's ends by less
-  // than a part in rotationTolerance_ of the fastest velocity in the solve.
+  // than a part in kRotationTolerance of the fastest velocity in the solve.
   halfLength_.resize(fiberCount);
   for (int f = 0; f < fiberCount; ++f) halfLength_[f] = 0.5 * fibers.length(fibers.fibers[f]) + reach;
 }
@@ -222,7 +219,6 @@ ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particle
   const FiberSet& fibers = *assembledFibers_;
   const int n = static_cast<int>(particles.size());
   const int fiberBase = static_cast<int>(particleOf_.size());
-  const int fiberCount = static_cast<int>(fibers.size());
   const double rho = fluidDensity_, dt = dt_;
   layerB_ = layerRhs_;
   rotationB_ = rotationRhs_;
@@ -241,79 +237,7 @@ ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particle
   }
   ImplicitViscosityReport report;
   report.rigidFibers = fibers.size();
-  // K X = B, the layers' solve: factored once per assembled matrix.
-  const auto solveLayers = [&](const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) {
-    const SolveReport r = solver_->solveColumns(matrix_, rhs, solution, matrixSolved_);
-    matrixSolved_ = true;
-    report.iterations += r.iterations;
-    if (!r.ok) {
-      report.ok = false;
-      report.message = "implicit viscosity with rigid fibers: " + r.message;
-    }
-    return r.ok;
-  };
-  if (!solver_->factorsMatrix()) {
-    const int layer = static_cast<int>(layerB_.rows());
-    Eigen::VectorXd b(2 * layer + fiberCount), x(2 * layer + fiberCount);
-    b << layerB_.col(0), layerB_.col(1), rotationB_;
-    x << layerSolution_.col(0), layerSolution_.col(1), rotation_;
-    const SolveReport r = solver_->solve(coupledMatrix_, b, x);
-    report.iterations = r.iterations;
-    if (!r.ok) {
-      report.ok = false;
-      report.message = "implicit viscosity with rigid fibers: " + r.message;
-      return report;
-    }
-    layerSolution_.col(0) = x.head(layer);
-    layerSolution_.col(1) = x.segment(layer, layer);
-    rotation_ = x.tail(fiberCount);
-  } else {
-  // Conjugate gradients on the rotations' Schur complement S = D - Bx' K^-1 Bx - By' K^-1 By,
-  // preconditioned by D, from the last solve's rotations; the layers' solution is kept equal
-  // to K^-1 (b - B omega) along the way, one K solve (both layers) per iteration.
-  const auto couple = [&](const Eigen::VectorXd& omega, Eigen::MatrixXd& out) {
-    out.resize(couplingX_.rows(), 2);
-    out.col(0) = couplingX_ * omega;
-    out.col(1) = couplingY_ * omega;
-  };
-  const auto torque = [&](const Eigen::MatrixXd& layers) -> Eigen::VectorXd {
-    return couplingX_.transpose() * layers.col(0) + couplingY_.transpose() * layers.col(1);
-  };
-  couple(rotation_, layerWork_);
-  layerWork_ = layerB_ - layerWork_;
-  if (!solveLayers(layerWork_, layerSolution_)) return report;
-  Eigen::VectorXd residual = rotationB_ - torque(layerSolution_) - rotationMatrix_ * rotation_;
-  Eigen::VectorXd z = rotationFactor_.solve(residual), direction, product;
-  double rz = residual.dot(z), rzLast = 0.0;
-  // D^-1 r is the rotations' next correction, near enough (D^-1 S has its eigenvalues in
-  // (0, 1], about [0.5, 1] here): done when it moves the fibers' ends by less than a part
-  // in rotationTolerance_ of the fastest velocity in the solve.
-  const auto settled = [&] {
-    double size = 0.0;
-    for (int f = 0; f < fiberCount; ++f) size = std::max(size, std::abs(z[f]) * halfLength_[f]);
-    return !(size > rotationTolerance_ * layerSolution_.cwiseAbs().maxCoeff());  // NaN too: the step's checks catch it
-  };
-  for (int iteration = 0; !settled(); ++iteration) {
-    if (iteration == maxRotationIterations_) {
-      report.ok = false;
-      report.message = "implicit viscosity with rigid fibers: the fiber rotations did not settle in " +
-                       std::to_string(iteration) + " iterations";
-      return report;
-    }
-    direction = iteration == 0 ? z : Eigen::VectorXd(z + (rz / rzLast) * direction);
-    couple(direction, layerWork_);
-    searchLayers_.setZero(layerWork_.rows(), 2);
-    if (!solveLayers(layerWork_, searchLayers_)) return report;
-    product = rotationMatrix_ * direction - torque(searchLayers_);
-    const double alpha = rz / direction.dot(product);
-    rotation_ += alpha * direction;
-    layerSolution_ -= alpha * searchLayers_;
-    residual -= alpha * product;
-    z = rotationFactor_.solve(residual);
-    rzLast = rz;
-    rz = residual.dot(z);
-  }
-  }
+  if (!(solver_->factorsMatrix() ? solveSplit(report) : solveWhole(report))) return report;
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!isMovable(particles.kind[i])) continue;
@@ -329,6 +253,85 @@ ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particle
     }
   }
   return report;
+}
+
+bool ImplicitViscosity::solveWhole(ImplicitViscosityReport& report) {
+  const int layer = static_cast<int>(layerB_.rows()), fiberCount = static_cast<int>(rotation_.size());
+  Eigen::VectorXd b(2 * layer + fiberCount), x(2 * layer + fiberCount);
+  b << layerB_.col(0), layerB_.col(1), rotationB_;
+  x << layerSolution_.col(0), layerSolution_.col(1), rotation_;
+  const SolveReport r = solver_->solve(coupledMatrix_, b, x);
+  report.iterations = r.iterations;
+  if (!r.ok) {
+    report.ok = false;
+    report.message = "implicit viscosity with rigid fibers: " + r.message;
+    return false;
+  }
+  layerSolution_.col(0) = x.head(layer);
+  layerSolution_.col(1) = x.segment(layer, layer);
+  rotation_ = x.tail(fiberCount);
+  return true;
+}
+
+// Conjugate gradients on the rotations' Schur complement S = D - Bx' K^-1 Bx - By' K^-1 By,
+// preconditioned by D, from the last solve's rotations; the layers' solution is kept equal
+// to K^-1 (b - B omega) along the way, one K solve (both layers) per iteration.
+bool ImplicitViscosity::solveSplit(ImplicitViscosityReport& report) {
+  const int fiberCount = static_cast<int>(rotation_.size());
+  // K X = B, the layers' solve: factored once per assembled matrix.
+  const auto solveLayers = [&](const Eigen::MatrixXd& rhs, Eigen::MatrixXd& solution) {
+    const SolveReport r = solver_->solveColumns(matrix_, rhs, solution, matrixSolved_);
+    matrixSolved_ = true;
+    report.iterations += r.iterations;
+    if (!r.ok) {
+      report.ok = false;
+      report.message = "implicit viscosity with rigid fibers: " + r.message;
+    }
+    return r.ok;
+  };
+  const auto couple = [&](const Eigen::VectorXd& omega, Eigen::MatrixXd& out) {
+    out.resize(couplingX_.rows(), 2);
+    out.col(0) = couplingX_ * omega;
+    out.col(1) = couplingY_ * omega;
+  };
+  const auto torque = [&](const Eigen::MatrixXd& layers) -> Eigen::VectorXd {
+    return couplingX_.transpose() * layers.col(0) + couplingY_.transpose() * layers.col(1);
+  };
+  couple(rotation_, layerWork_);
+  layerWork_ = layerB_ - layerWork_;
+  if (!solveLayers(layerWork_, layerSolution_)) return false;
+  Eigen::VectorXd residual = rotationB_ - torque(layerSolution_) - rotationMatrix_ * rotation_;
+  Eigen::VectorXd z = rotationFactor_.solve(residual), direction, product;
+  double rz = residual.dot(z), rzLast = 0.0;
+  // D^-1 r is the rotations' next correction, near enough (D^-1 S has its eigenvalues in
+  // (0, 1], about [0.5, 1] here): done when it moves the fibers' ends by less than a part
+  // in kRotationTolerance of the fastest velocity in the solve.
+  const auto settled = [&] {
+    double size = 0.0;
+    for (int f = 0; f < fiberCount; ++f) size = std::max(size, std::abs(z[f]) * halfLength_[f]);
+    return !(size > kRotationTolerance * layerSolution_.cwiseAbs().maxCoeff());  // NaN too: the step's checks catch it
+  };
+  for (int iteration = 0; !settled(); ++iteration) {
+    if (iteration == kMaxRotationIterations) {
+      report.ok = false;
+      report.message = "implicit viscosity with rigid fibers: the fiber rotations did not settle in " +
+                       std::to_string(iteration) + " iterations";
+      return false;
+    }
+    direction = iteration == 0 ? z : Eigen::VectorXd(z + (rz / rzLast) * direction);
+    couple(direction, layerWork_);
+    searchLayers_.setZero(layerWork_.rows(), 2);
+    if (!solveLayers(layerWork_, searchLayers_)) return false;
+    product = rotationMatrix_ * direction - torque(searchLayers_);
+    const double alpha = rz / direction.dot(product);
+    rotation_ += alpha * direction;
+    layerSolution_ -= alpha * searchLayers_;
+    residual -= alpha * product;
+    z = rotationFactor_.solve(residual);
+    rzLast = rz;
+    rz = residual.dot(z);
+  }
+  return true;
 }
 
 }  // namespace fibermps
