@@ -184,8 +184,9 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   couplingY_.setFromTriplets(rotationY_.begin(), rotationY_.end());
   rotationMatrix_.resize(fiberCount, fiberCount);
   rotationMatrix_.setFromTriplets(rotationBlock_.begin(), rotationBlock_.end());
-  rotationFactor_.compute(rotationMatrix_);
-  if (!solver_->factorsMatrix()) {
+  if (solver_->factorsMatrix()) {
+    rotationFactor_.compute(rotationMatrix_);  // the Schur CG's preconditioner
+  } else {
     // An iterative solver gains nothing from the split (each K solve would be a new
     // iteration): it gets the whole matrix, [K 0 Bx; 0 K By; Bx' By' D].
     triplets_.clear();
