@@ -1,5 +1,6 @@
 add_library(fibermps_mps
   CholmodSolver.cpp
+  GraphBisection.cpp
   CollisionGuard.cpp
   ConjugateGradientSolver.cpp
   FiberClearance.cpp

@@ -1,4 +1,4 @@
-// Sparse Cholesky through Eigen's CholmodSupport (SuiteSparse). The pattern changes as
+// Sparse Cholesky with CHOLMOD (SuiteSparse), simplicial LL'. The pattern changes as
 // particles move, so the analysis is redone for every new matrix; asked again with the
 // same matrix (the implicit viscosity solves one matrix for two components and every
 // Uzawa iteration of a step) it reuses the factor: one comparison of the arrays instead.
@@ -8,23 +8,159 @@
 // Simplicial, not supernodal: these 2D particle matrices (1e4 unknowns, ~20 per row) make
 // small supernodes, where the supernodal path's BLAS calls cost more than they save (the
 // T-bifurcation's first 0.06 s: predictor 9.1 s supernodal, 6.1 s simplicial).
+//
+// Two cores: CHOLMOD's ordering, analysis and simplicial factor are serial, and were half
+// of a T-bifurcation step while the second core waited. A large matrix is therefore cut
+// in two parts that no entry joins and a separator S (mps/GraphBisection.h). Each part's
+// matrix M_pp is ordered (CAMD) with the unknowns next to S last and factored on its own
+// core, P M_pp P' = L L'. Then W_p = L^-1 P M_pS is nonzero in the last rows only, a small
+// dense block, and the separator's unknowns solve the dense Schur complement
+//   C = M_SS - sum_p W_p' W_p,   C x_S = b_S - sum_p W_p' L^-1 P b_p,
+// after which each part substitutes back, again one per core.
 #include <algorithm>
+#include <cmath>
 
-#include <Eigen/CholmodSupport>
+#include <Eigen/Dense>
+#include <cholmod.h>
 
+#include "mps/GraphBisection.h"
 #include "mps/LinearSolver.h"
 
 namespace fibermps {
 namespace {
 
+// Below this many unknowns one factor on one core is cheap enough.
+constexpr int kSplitFrom = 3000;
+
+// The lower triangle of a symmetric n x n matrix in compressed columns, as CHOLMOD reads it.
+cholmod_sparse viewLower(int n, int* columnStart, int* rows, double* values) {
+  cholmod_sparse A{};
+  A.nrow = A.ncol = n;
+  A.nzmax = columnStart[n];
+  A.p = columnStart;
+  A.i = rows;
+  A.x = values;
+  A.stype = -1;
+  A.itype = CHOLMOD_INT;
+  A.xtype = CHOLMOD_REAL;
+  A.dtype = CHOLMOD_DOUBLE;
+  A.sorted = 1;
+  A.packed = 1;
+  return A;
+}
+
+cholmod_dense viewDense(Eigen::MatrixXd& M) {
+  cholmod_dense D{};
+  D.nrow = M.rows();
+  D.ncol = M.cols();
+  D.nzmax = M.size();
+  D.d = M.rows();
+  D.x = M.data();
+  D.xtype = CHOLMOD_REAL;
+  D.dtype = CHOLMOD_DOUBLE;
+  return D;
+}
+
+// One CHOLMOD factor with its own workspace (cholmod_common), so that two of them can
+// work at the same time on two threads.
+class CholmodFactor {
+ public:
+  CholmodFactor() {
+    cholmod_start(&common_);
+    common_.print = 0;
+    common_.supernodal = CHOLMOD_SIMPLICIAL;
+    common_.final_ll = 1;
+  }
+  ~CholmodFactor() {
+    cholmod_free_factor(&factor_, &common_);
+    for (cholmod_dense** d : {&x_, &y_, &e_}) cholmod_free_dense(d, &common_);
+    cholmod_finish(&common_);
+  }
+  CholmodFactor(const CholmodFactor&) = delete;
+  CholmodFactor& operator=(const CholmodFactor&) = delete;
+
+  // Factors the matrix whose lower triangle is given. last (one flag per unknown, may be
+  // null): the flagged unknowns take the last places of the elimination order.
+  bool factor(cholmod_sparse& A, const std::vector<int>* last) {
+    cholmod_free_factor(&factor_, &common_);
+    if (last) {
+      std::vector<int> member = *last;
+      perm_.resize(A.nrow);
+      if (!cholmod_camd(&A, nullptr, 0, member.data(), perm_.data(), &common_)) return false;
+      common_.nmethods = 1;
+      common_.method[0].ordering = CHOLMOD_GIVEN;
+      common_.postorder = 0;  // a postorder could move the flagged unknowns off the end
+      factor_ = cholmod_analyze_p(&A, perm_.data(), nullptr, 0, &common_);
+    } else {
+      common_.nmethods = 0;  // CHOLMOD's default: AMD, postordered
+      common_.postorder = 1;
+      factor_ = cholmod_analyze(&A, &common_);
+    }
+    if (!factor_) return false;
+    cholmod_factorize(&A, factor_, &common_);
+    return common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
+  }
+
+  // The operations the factor took and the entries it holds (CHOLMOD's counts).
+  double operations() const { return common_.fl; }
+  double entries() const { return common_.lnz; }
+
+  // The elimination order: place k holds unknown order()[k].
+  const int* order() const { return static_cast<const int*>(factor_->Perm); }
+
+  // The last `size` rows and columns of L, dense.
+  Eigen::MatrixXd lastBlock(int size) const {
+    const int n = static_cast<int>(factor_->n), from = n - size;
+    const int* p = static_cast<const int*>(factor_->p);
+    const int* rows = static_cast<const int*>(factor_->i);
+    const int* count = static_cast<const int*>(factor_->nz);
+    const double* x = static_cast<const double*>(factor_->x);
+    Eigen::MatrixXd block = Eigen::MatrixXd::Zero(size, size);
+    for (int c = from; c < n; ++c)
+      for (int k = p[c]; k < p[c] + count[c]; ++k) block(rows[k] - from, c - from) = x[k];
+    return block;
+  }
+
+  // In place: sys CHOLMOD_A solves A x = b, CHOLMOD_L L y = b, CHOLMOD_Lt L' y = b.
+  bool solve(int sys, Eigen::MatrixXd& b) {
+    cholmod_dense B = viewDense(b);
+    if (!cholmod_solve2(sys, factor_, &B, nullptr, &x_, nullptr, &y_, &e_, &common_)) return false;
+    std::copy_n(static_cast<const double*>(x_->x), b.size(), b.data());
+    return true;
+  }
+
+ private:
+  cholmod_common common_;
+  cholmod_factor* factor_ = nullptr;
+  cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
+  std::vector<int> perm_;
+};
+
+// One part of a cut matrix: its unknowns (global indices, increasing), its factor, and
+// W = L^-1 P M_pS restricted to the last `boundary` rows.
+struct Part {
+  std::vector<int> global;
+  std::vector<int> nextToSeparator;  // per local unknown
+  int boundary = 0;
+  std::vector<int> columnStart, rows;  // its block of the lower triangle
+  std::vector<double> values;
+  CholmodFactor factor;
+  Eigen::MatrixXd w;         // boundary x separator
+  Eigen::MatrixXd schur;     // W' W, separator x separator
+  Eigen::MatrixXd work;      // the permuted right-hand sides
+  std::string problem;       // why its factor failed
+};
+
 class CholmodSolver final : public LinearSolver {
  public:
-  CholmodSolver() { llt_.cholmod().print = 0; }
   const char* name() const override { return "cholmod"; }
   bool factorsMatrix() const override { return true; }
   SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     SolveReport report = factor(A);
-    if (report.ok) x = llt_.solve(b);
+    if (!report.ok) return report;
+    Eigen::MatrixXd columns = b;
+    if (!substitute(columns)) return failed("CHOLMOD solve failed");
+    x = columns.col(0);
     return report;
   }
   SolveReport solveColumns(const SparseMatrix& A, const Eigen::MatrixXd& B, Eigen::MatrixXd& X,
@@ -32,41 +168,202 @@ class CholmodSolver final : public LinearSolver {
     SolveReport report;
     report.iterations = 1;
     if (!(sameMatrix && factored_)) report = factor(A);
-    if (report.ok) X = llt_.solve(B);
+    if (!report.ok) return report;
+    X = B;
+    if (!substitute(X)) return failed("CHOLMOD solve failed");
     return report;
   }
 
  private:
+  static SolveReport failed(const std::string& message) {
+    SolveReport report;
+    report.ok = false;
+    report.message = message;
+    return report;
+  }
+
   // Factors A unless it is the matrix already factored.
   SolveReport factor(const SparseMatrix& A) {
-    if (!A.isCompressed()) {  // sameAsFactored reads compressed columns
+    if (!A.isCompressed()) {  // sameAsFactored and the cut read compressed columns
       SparseMatrix compressed = A;
       compressed.makeCompressed();
       return factor(compressed);
     }
     SolveReport report;
     report.iterations = 1;
-    if (!sameAsFactored(A)) {
-      factored_ = false;
-      lower_ = A.triangularView<Eigen::Lower>();
-      lower_.makeCompressed();  // already is; sameAsFactored relies on it
-      llt_.compute(lower_);
-      if (llt_.info() != Eigen::Success) {
-        report.ok = false;
-        report.message = "CHOLMOD factorization failed (matrix not positive definite)";
-        return report;
-      }
-      factored_ = true;
+    if (sameAsFactored(A)) return report;
+    factored_ = false;
+    if (cut_.found()) learnBalance();
+    lower_ = A.triangularView<Eigen::Lower>();
+    lower_.makeCompressed();  // already is; sameAsFactored relies on it
+    BisectionLimits limits;
+    limits.firstWeight = firstPartWeight_;
+    cut_ = A.rows() >= kSplitFrom ? bisectByLevels(A, limits) : Bisection{};
+    bool ok;
+    std::string problem = "matrix not positive definite";
+    if (cut_.found()) {
+      ok = factorParts(A);
+      for (const Part& part : parts_)
+        if (!part.problem.empty()) problem = part.problem;
+    } else {
+      cholmod_sparse whole = viewLower(static_cast<int>(lower_.rows()), lower_.outerIndexPtr(),
+                                       lower_.innerIndexPtr(), lower_.valuePtr());
+      ok = whole_.factor(whole, nullptr);
     }
+    if (!ok) return failed("CHOLMOD factorization failed (" + problem + ")");
+    factored_ = true;
     return report;
   }
 
-  Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower> llt_;
-  // The lower triangle of the matrix llt_ holds the factor of: all that CHOLMOD reads
-  // (given the whole matrix it copied and transposed both halves in every analysis and
-  // factorization), and all a symmetric matrix needs to be recognised when asked again.
+  // What the last cut's parts cost per unknown, so that the next cut balances them:
+  // counted, not timed, so that a run does not depend on the machine's load. In time on
+  // the T-bifurcation's matrices, a pass over the factor for one column costs about half
+  // an operation of the factorization per entry, and the ordering and analysis about 150
+  // operations per entry of the part's matrix.
+  void learnBalance() {
+    double cost[2];
+    for (int p = 0; p < 2; ++p)
+      cost[p] = (parts_[p].factor.operations() + 0.5 * columnsSolved_ * parts_[p].factor.entries() +
+                 150.0 * parts_[p].rows.size()) / cut_.count[p];
+    // Halfway (geometrically) from the old weight: the cost per unknown is not uniform in a
+    // part, so the full correction moves the cut too far and the next one back.
+    if (cost[0] > 0.0 && cost[1] > 0.0)
+      firstPartWeight_ = std::clamp(std::sqrt(firstPartWeight_ * cost[0] / cost[1]), 0.25, 4.0);
+  }
+
+  bool factorParts(const SparseMatrix& A) {
+    const int n = static_cast<int>(A.rows());
+    // Local numbering, increasing with the global one, so each block's lower triangle is
+    // the global lower triangle's.
+    local_.resize(n);
+    separator_.clear();
+    for (Part& part : parts_) part.global.clear();
+    for (int g = 0; g < n; ++g) {
+      const Side s = cut_.side[g];
+      std::vector<int>& list = s == Side::separator ? separator_ : parts_[s == Side::first ? 0 : 1].global;
+      local_[g] = static_cast<int>(list.size());
+      list.push_back(g);
+    }
+    const int ns = static_cast<int>(separator_.size());
+    const int* start = A.outerIndexPtr();
+    const int* rows = A.innerIndexPtr();
+    const double* values = A.valuePtr();
+    for (Part& part : parts_) part.nextToSeparator.assign(part.global.size(), 0);
+    Eigen::MatrixXd mss = Eigen::MatrixXd::Zero(ns, ns);
+    for (int j = 0; j < ns; ++j)
+      for (int k = start[separator_[j]]; k < start[separator_[j] + 1]; ++k) {
+        const Side s = cut_.side[rows[k]];
+        if (s == Side::separator)
+          mss(local_[rows[k]], j) = values[k];
+        else
+          parts_[s == Side::first ? 0 : 1].nextToSeparator[local_[rows[k]]] = 1;
+      }
+
+    bool ok[2] = {true, true};
+#pragma omp parallel for num_threads(threadCount() >= 2 ? 2 : 1) schedule(static, 1)
+    for (int p = 0; p < 2; ++p) ok[p] = factorPart(A, p);
+    if (!ok[0] || !ok[1]) return false;
+    schur_.compute(mss - parts_[0].schur - parts_[1].schur);
+    columnsSolved_ = 0;
+    return schur_.info() == Eigen::Success;
+  }
+
+  bool factorPart(const SparseMatrix& A, int p) {
+    Part& part = parts_[p];
+    const Side mine = p == 0 ? Side::first : Side::second;
+    const int np = static_cast<int>(part.global.size()), ns = static_cast<int>(separator_.size());
+    // The part's block of the lower triangle.
+    part.columnStart.assign(1, 0);
+    part.rows.clear();
+    part.values.clear();
+    const int* ls = lower_.outerIndexPtr();
+    const int* lr = lower_.innerIndexPtr();
+    const double* lv = lower_.valuePtr();
+    for (int g : part.global) {
+      for (int k = ls[g]; k < ls[g + 1]; ++k)
+        if (cut_.side[lr[k]] == mine) {
+          part.rows.push_back(local_[lr[k]]);
+          part.values.push_back(lv[k]);
+        }
+      part.columnStart.push_back(static_cast<int>(part.rows.size()));
+    }
+    cholmod_sparse block = viewLower(np, part.columnStart.data(), part.rows.data(), part.values.data());
+    part.problem.clear();
+    if (!part.factor.factor(block, &part.nextToSeparator)) {
+      part.problem = "matrix not positive definite";
+      return false;
+    }
+
+    // The unknowns next to the separator must hold the last places.
+    part.boundary = static_cast<int>(std::count(part.nextToSeparator.begin(), part.nextToSeparator.end(), 1));
+    const int from = np - part.boundary;
+    const int* order = part.factor.order();
+    std::vector<int> place(np);
+    for (int k = 0; k < np; ++k) place[order[k]] = k;
+    for (int k = from; k < np; ++k)
+      if (!part.nextToSeparator[order[k]]) {
+        part.problem = "CHOLMOD did not keep the constrained order";
+        return false;
+      }
+
+    Eigen::MatrixXd coupling = Eigen::MatrixXd::Zero(part.boundary, ns);
+    const int* start = A.outerIndexPtr();
+    const int* rows = A.innerIndexPtr();
+    const double* values = A.valuePtr();
+    for (int j = 0; j < ns; ++j)
+      for (int k = start[separator_[j]]; k < start[separator_[j] + 1]; ++k)
+        if (cut_.side[rows[k]] == mine) coupling(place[local_[rows[k]]] - from, j) = values[k];
+    part.w = part.factor.lastBlock(part.boundary).triangularView<Eigen::Lower>().solve(coupling);
+    part.schur = part.w.transpose() * part.w;
+    return true;
+  }
+
+  bool substitute(Eigen::MatrixXd& b) {
+    if (!cut_.found()) return whole_.solve(CHOLMOD_A, b);
+    const int k = static_cast<int>(b.cols()), ns = static_cast<int>(separator_.size());
+    columnsSolved_ += k;
+    bool ok[2] = {true, true};
+#pragma omp parallel for num_threads(threadCount() >= 2 ? 2 : 1) schedule(static, 1)
+    for (int p = 0; p < 2; ++p) {  // y_p = L^-1 P b_p
+      Part& part = parts_[p];
+      const int np = static_cast<int>(part.global.size());
+      const int* order = part.factor.order();
+      part.work.resize(np, k);
+      for (int c = 0; c < k; ++c)
+        for (int i = 0; i < np; ++i) part.work(i, c) = b(part.global[order[i]], c);
+      ok[p] = part.factor.solve(CHOLMOD_L, part.work);
+    }
+    if (!ok[0] || !ok[1]) return false;
+    Eigen::MatrixXd xs(ns, k);
+    for (int j = 0; j < ns; ++j) xs.row(j) = b.row(separator_[j]);
+    for (const Part& part : parts_) xs -= part.w.transpose() * part.work.bottomRows(part.boundary);
+    xs = schur_.solve(xs);
+#pragma omp parallel for num_threads(threadCount() >= 2 ? 2 : 1) schedule(static, 1)
+    for (int p = 0; p < 2; ++p) {  // x_p = P' L^-T (y_p - W_p x_S)
+      Part& part = parts_[p];
+      const int np = static_cast<int>(part.global.size());
+      part.work.bottomRows(part.boundary) -= part.w * xs;
+      ok[p] = part.factor.solve(CHOLMOD_Lt, part.work);
+      const int* order = part.factor.order();
+      for (int c = 0; c < k; ++c)
+        for (int i = 0; i < np; ++i) b(part.global[order[i]], c) = part.work(i, c);
+    }
+    for (int j = 0; j < ns; ++j) b.row(separator_[j]) = xs.row(j);
+    return ok[0] && ok[1];
+  }
+
+  // The lower triangle of the matrix factored: all a symmetric matrix needs to be
+  // recognised when asked again.
   SparseMatrix lower_;
   bool factored_ = false;
+  Bisection cut_;
+  double firstPartWeight_ = 1.0;   // BisectionLimits::firstWeight, from the last cut
+  long columnsSolved_ = 0;         // with the current cut's factors
+  CholmodFactor whole_;            // a matrix not cut
+  Part parts_[2];                  // a cut one
+  std::vector<int> separator_;     // its separator's unknowns
+  std::vector<int> local_;         // global unknown -> index in its part or the separator
+  Eigen::LLT<Eigen::MatrixXd> schur_;
 
   // Column-major with sorted rows, compressed (solve() sees to it), so each column's lower
   // part is a suffix: compared in place, without a copy for each of a step's solves.
