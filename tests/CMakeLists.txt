@@ -25,6 +25,7 @@ fibermps_test(core_test LABEL unit
 fibermps_test(mps_test LABEL unit
   SOURCES unit/OperatorsTest.cpp unit/PressurePoissonTest.cpp unit/InflowEmitterTest.cpp unit/WallMotionTest.cpp
           unit/FreeSurfaceTest.cpp unit/ViscosityImplicitTest.cpp unit/DirectSolverTest.cpp
+          unit/SparseAssemblyTest.cpp
   LIBS fibermps_mps)
 fibermps_test(scene_test LABEL unit
   SOURCES unit/SceneLoaderTest.cpp unit/GeometryTest.cpp unit/FiberPlacementTest.cpp LIBS fibermps_scene)

@@ -11,6 +11,7 @@ add_library(fibermps_mps
   Operators.cpp
   PressureCorrection.cpp
   PressurePoisson.cpp
+  SparseAssembly.cpp
   StabilityCheck.cpp
   StokesPressure.cpp
   TimeStep.cpp

@@ -44,8 +44,7 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
                       (mixed ? density / dt * divergence : 0.0);
     system.solution[row] = particles.pressure[i];
   });
-  system.matrix.resize(m, m);
-  system.matrix.setFromTriplets(system.triplets.begin(), system.triplets.end());
+  assembleSparse(system.triplets, m, m, system.matrix, system.assembly);
 }
 
 void scatterPressure(const PressureSystem& system, bool clampNegative, ParticleSet& particles) {

@@ -17,6 +17,7 @@
 #include "mps/LinearSolver.h"
 #include "mps/Operators.h"
 #include "mps/Settings.h"
+#include "mps/SparseAssembly.h"
 
 namespace fibermps {
 
@@ -27,6 +28,7 @@ struct PressureSystem {
   std::vector<int> particleOfUnknown;
   std::vector<int> unknownOfParticle;    // -1 for particles that are not unknowns
   MatrixEntries triplets;
+  SparseAssemblyBuffers assembly;
   RowBuffers<MatrixEntry> rowBuffers;  // the assembly's per-thread rows
 };
 

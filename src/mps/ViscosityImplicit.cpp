@@ -65,8 +65,7 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
     layerRhs_.row(row) = rhs.transpose();
     layerSolution_.row(row) = particles.velocity[i].transpose();
   });
-  matrix_.resize(m, m);
-  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  assembleSparse(triplets_, m, m, matrix_, assembly_);
 }
 
 ImplicitViscosityReport ImplicitViscosity::solveFluid(ParticleSet& particles, const std::vector<Vec2>* extra) {

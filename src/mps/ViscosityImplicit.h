@@ -29,6 +29,7 @@
 #include "core/ParticleSet.h"
 #include "mps/LinearSolver.h"
 #include "mps/Operators.h"
+#include "mps/SparseAssembly.h"
 
 namespace fibermps {
 
@@ -84,6 +85,7 @@ class ImplicitViscosity {
   std::vector<int> unknownOf_, particleOf_;
   MatrixEntries triplets_;
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
+  SparseAssemblyBuffers assembly_;
   std::vector<std::array<double, 3>> fiberWallRight_;  // per fiber particle, see assembleWithFibers
   SparseMatrix matrix_;  // one layer's: K with fibers, both components' without
   // Right-hand sides and solutions, one column per component (a layer: the fluid particles'

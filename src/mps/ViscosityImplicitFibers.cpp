@@ -176,8 +176,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
       triplets_[kept++] = t;
   }
   triplets_.resize(kept);
-  matrix_.resize(layer, layer);
-  matrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+  assembleSparse(triplets_, layer, layer, matrix_, assembly_);
   couplingX_.resize(layer, fiberCount);
   couplingX_.setFromTriplets(rotationX_.begin(), rotationX_.end());
   couplingY_.resize(layer, fiberCount);

@@ -1,0 +1,22 @@
+#pragma once
+// Compressed columns from matrix entries, on every thread. Eigen's setFromTriplets does the
+// same on one (4 % of a T-bifurcation step while the second core waited). Duplicates are
+// summed in the order of the entries, as setFromTriplets sums them, so the matrix is the
+// same to the bit whatever the thread count.
+#include <vector>
+
+#include "mps/LinearSolver.h"
+
+namespace fibermps {
+
+struct SparseAssemblyBuffers {
+  std::vector<int> count;             // per thread and column
+  std::vector<int> start, kept;       // per column
+  std::vector<int> rows;              // the entries grouped by column
+  std::vector<double> values;
+};
+
+void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatrix& out,
+                    SparseAssemblyBuffers& buffers);
+
+}  // namespace fibermps
