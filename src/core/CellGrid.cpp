@@ -70,22 +70,31 @@ void CellGrid::findNeighbours(const std::vector<Vec2>& position, const Domain& d
   const int n = static_cast<int>(position.size());
   const double r2 = radius * radius;
   const bool anyPeriodic = periodic_[0] || periodic_[1];
+  // The positions in cell order: the candidates of a cell row are then read in one sweep.
+  sortedPosition_.resize(n);
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < n; ++s) sortedPosition_[s] = position[sortedParticle_[s]];
   out.index.clear();
   appendRows(n, buffers_, out.index, &out.offset, [&](int i, std::vector<int>& row) {
     const int ci = particleCell_[i];
+    const Vec2 pi = position[i];
     int xs[3], ys[3], nxs, nys;
     neighbourCells(0, ci % cells_[0], xs, nxs);
     neighbourCells(1, ci / cells_[0], ys, nys);
     for (int b = 0; b < nys; ++b) {
-      for (int a = 0; a < nxs; ++a) {
-        const int c = ys[b] * cells_[0] + xs[a];
-        for (int s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
-          const int j = sortedParticle_[s];
-          if (j == i) continue;
-          Vec2 d = position[j] - position[i];
+      // Cells side by side in x hold consecutive runs of the sorted particles.
+      for (int a = 0; a < nxs;) {
+        int last = a;
+        while (last + 1 < nxs && xs[last + 1] == xs[last] + 1) ++last;
+        const int rowStart = ys[b] * cells_[0];
+        const int from = cellStart_[rowStart + xs[a]], to = cellStart_[rowStart + xs[last] + 1];
+        for (int s = from; s < to; ++s) {
+          Vec2 d = sortedPosition_[s] - pi;
           if (anyPeriodic) d = domain.minimumImage(d);
-          if (d.squaredNorm() < r2) row.push_back(j);
+          const int j = sortedParticle_[s];
+          if (d.squaredNorm() < r2 && j != i) row.push_back(j);
         }
+        a = last + 1;
       }
     }
   });

@@ -38,6 +38,7 @@ class CellGrid {
   std::vector<int> cellStart_;       // cells_[0]*cells_[1] + 1 entries
   std::vector<int> sortedParticle_;  // particles grouped by cell
   std::vector<int> particleCell_;
+  std::vector<Vec2> sortedPosition_;  // findNeighbours' positions in sortedParticle_ order
   RowBuffers<int> buffers_;  // findNeighbours' per-thread rows
 };
 
