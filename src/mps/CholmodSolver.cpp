@@ -194,8 +194,7 @@ class CholmodSolver final : public LinearSolver {
     if (sameAsFactored(A)) return report;
     factored_ = false;
     if (cut_.found()) learnBalance();
-    lower_ = A.triangularView<Eigen::Lower>();
-    lower_.makeCompressed();  // already is; sameAsFactored relies on it
+    matrix_ = A;
     BisectionLimits limits;
     limits.firstWeight = firstPartWeight_;
     cut_ = A.rows() >= kSplitFrom ? bisectByLevels(A, limits) : Bisection{};
@@ -206,6 +205,7 @@ class CholmodSolver final : public LinearSolver {
       for (const Part& part : parts_)
         if (!part.problem.empty()) problem = part.problem;
     } else {
+      lower_ = A.triangularView<Eigen::Lower>();
       cholmod_sparse whole = viewLower(static_cast<int>(lower_.rows()), lower_.outerIndexPtr(),
                                        lower_.innerIndexPtr(), lower_.valuePtr());
       ok = whole_.factor(whole, nullptr);
@@ -276,11 +276,11 @@ class CholmodSolver final : public LinearSolver {
     part.columnStart.assign(1, 0);
     part.rows.clear();
     part.values.clear();
-    const int* ls = lower_.outerIndexPtr();
-    const int* lr = lower_.innerIndexPtr();
-    const double* lv = lower_.valuePtr();
+    const int* ls = matrix_.outerIndexPtr();
+    const int* lr = matrix_.innerIndexPtr();
+    const double* lv = matrix_.valuePtr();
     for (int g : part.global) {
-      for (int k = ls[g]; k < ls[g + 1]; ++k)
+      for (int k = static_cast<int>(lowerBegin(matrix_, g) - lr); k < ls[g + 1]; ++k)
         if (cut_.side[lr[k]] == mine) {
           part.rows.push_back(local_[lr[k]]);
           part.values.push_back(lv[k]);
@@ -352,9 +352,10 @@ class CholmodSolver final : public LinearSolver {
     return ok[0] && ok[1];
   }
 
-  // The lower triangle of the matrix factored: all a symmetric matrix needs to be
-  // recognised when asked again.
-  SparseMatrix lower_;
+  // The matrix factored, to recognise it when asked again, and its lower triangle, all
+  // that CHOLMOD reads when it is factored whole (given the whole matrix it copied and
+  // transposed both halves in every analysis and factorization).
+  SparseMatrix matrix_, lower_;
   bool factored_ = false;
   Bisection cut_;
   double firstPartWeight_ = 1.0;   // BisectionLimits::firstWeight, from the last cut
@@ -365,8 +366,8 @@ class CholmodSolver final : public LinearSolver {
   std::vector<int> local_;         // global unknown -> index in its part or the separator
   Eigen::LLT<Eigen::MatrixXd> schur_;
 
-  // Column-major with sorted rows, compressed (solve() sees to it), so each column's lower
-  // part is a suffix: compared in place, without a copy for each of a step's solves.
+  // Column-major with sorted rows, compressed (factor() sees to it), so each column's lower
+  // part is a suffix.
   static const int* lowerBegin(const SparseMatrix& A, Eigen::Index column) {
     const int* first = A.innerIndexPtr() + A.outerIndexPtr()[column];
     const int* last = A.innerIndexPtr() + A.outerIndexPtr()[column + 1];
@@ -374,17 +375,13 @@ class CholmodSolver final : public LinearSolver {
   }
 
   bool sameAsFactored(const SparseMatrix& A) const {
-    if (!factored_ || A.rows() != lower_.rows() || A.cols() != lower_.cols()) return false;
-    for (Eigen::Index c = 0; c < A.cols(); ++c) {
-      const int* first = lowerBegin(A, c);
-      const Eigen::Index from = first - A.innerIndexPtr(), to = A.outerIndexPtr()[c + 1];
-      const Eigen::Index mine = lower_.outerIndexPtr()[c];
-      if (to - from != lower_.outerIndexPtr()[c + 1] - mine ||
-          !std::equal(A.innerIndexPtr() + from, A.innerIndexPtr() + to, lower_.innerIndexPtr() + mine) ||
-          !std::equal(A.valuePtr() + from, A.valuePtr() + to, lower_.valuePtr() + mine))
-        return false;
-    }
-    return true;
+    if (!factored_ || A.rows() != matrix_.rows() || A.cols() != matrix_.cols() ||
+        A.nonZeros() != matrix_.nonZeros())
+      return false;
+    const Eigen::Index columns = A.cols(), entries = A.nonZeros();
+    return std::equal(A.valuePtr(), A.valuePtr() + entries, matrix_.valuePtr()) &&
+           std::equal(A.innerIndexPtr(), A.innerIndexPtr() + entries, matrix_.innerIndexPtr()) &&
+           std::equal(A.outerIndexPtr(), A.outerIndexPtr() + columns + 1, matrix_.outerIndexPtr());
   }
 };
 
