@@ -93,7 +93,7 @@ class ImplicitViscosity {
   Eigen::MatrixXd layerRhs_, layerB_, layerWork_, layerSolution_, searchLayers_;
   // With fibers (see ViscosityImplicitFibers.cpp): the rotations' coupling to the x and y
   // layers (Bx, By), their own block D and its factor, and the rotations' iterate.
-  MatrixEntries rotationX_, rotationY_, rotationBlock_;
+  SparseMatrix blocks_;  // K, Bx, By and D side by side, as assembled
   SparseMatrix couplingX_, couplingY_, rotationMatrix_;
   SparseMatrix coupledMatrix_;  // the whole system, for an iterative solver
   Eigen::SimplicialLDLT<SparseMatrix> rotationFactor_;

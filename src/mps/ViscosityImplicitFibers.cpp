@@ -19,6 +19,7 @@
 // rotations and take 2-4 solves of K there. T-bifurcation fill, seed 1, 2 threads, medians
 // of 3: 104.4 s before, 71.8 and 76.6 s after (README, "Performance now").
 
+#include <algorithm>
 #include <array>
 
 #include "mps/NoSlip.h"
@@ -26,6 +27,34 @@
 
 namespace fibermps {
 namespace {
+
+// The entries of columns [firstColumn, +columns) and rows [firstRow, +rows) of A, shifted
+// to start at (0, 0). A's rows are sorted in each column, so the block's are a run.
+void copyBlock(const SparseMatrix& A, int firstColumn, int columns, int firstRow, int rows, SparseMatrix& out) {
+  const int* outer = A.outerIndexPtr();
+  const int* inner = A.innerIndexPtr();
+  const double* value = A.valuePtr();
+  const auto run = [&](int c) {
+    const int* begin = std::lower_bound(inner + outer[c], inner + outer[c + 1], firstRow);
+    const int* end = std::lower_bound(begin, inner + outer[c + 1], firstRow + rows);
+    return std::make_pair(static_cast<int>(begin - inner), static_cast<int>(end - inner));
+  };
+  out.resize(rows, columns);
+  int* start = out.outerIndexPtr();
+  start[0] = 0;
+  for (int c = 0; c < columns; ++c) {
+    const auto [from, to] = run(firstColumn + c);
+    start[c + 1] = start[c] + (to - from);
+  }
+  out.resizeNonZeros(start[columns]);
+  for (int c = 0; c < columns; ++c) {
+    const auto [from, to] = run(firstColumn + c);
+    for (int k = from; k < to; ++k) {
+      out.innerIndexPtr()[start[c] + k - from] = inner[k] - firstRow;
+      out.valuePtr()[start[c] + k - from] = value[k];
+    }
+  }
+}
 
 }  // namespace
 
@@ -162,27 +191,14 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     layerRhs_(fiberBase + f, 1) += fiberWallRight_[i][1];
     rotationRhs_[f] += fiberWallRight_[i][2];
   }
-  // Sort the stream into its blocks.
-  for (MatrixEntries* block : {&rotationX_, &rotationY_, &rotationBlock_}) block->clear();
-  std::size_t kept = 0;
-  for (const MatrixEntry& t : triplets_) {
-    if (t.r >= layer)
-      rotationBlock_.emplace_back(t.r - layer, t.c - layer, t.v);
-    else if (t.c >= layer + fiberCount)
-      rotationY_.emplace_back(t.r, t.c - layer - fiberCount, t.v);
-    else if (t.c >= layer)
-      rotationX_.emplace_back(t.r, t.c - layer, t.v);
-    else
-      triplets_[kept++] = t;
-  }
-  triplets_.resize(kept);
-  assembleSparse(triplets_, layer, layer, matrix_, assembly_);
-  couplingX_.resize(layer, fiberCount);
-  couplingX_.setFromTriplets(rotationX_.begin(), rotationX_.end());
-  couplingY_.resize(layer, fiberCount);
-  couplingY_.setFromTriplets(rotationY_.begin(), rotationY_.end());
-  rotationMatrix_.resize(fiberCount, fiberCount);
-  rotationMatrix_.setFromTriplets(rotationBlock_.begin(), rotationBlock_.end());
+  // All blocks as one matrix of layer + 2 fiberCount columns, assembled on both threads;
+  // the blocks are its column and row ranges. K's columns hold K's rows only: the stream
+  // writes Bx and By as (layer row, rotation column) and D in the rotations' columns.
+  assembleSparse(triplets_, layer + fiberCount, layer + 2 * fiberCount, blocks_, assembly_);
+  copyBlock(blocks_, 0, layer, 0, layer, matrix_);
+  copyBlock(blocks_, layer, fiberCount, 0, layer, couplingX_);
+  copyBlock(blocks_, layer + fiberCount, fiberCount, 0, layer, couplingY_);
+  copyBlock(blocks_, layer, fiberCount, layer, fiberCount, rotationMatrix_);
   if (solver_->factorsMatrix()) {
     rotationFactor_.compute(rotationMatrix_);  // the Schur CG's preconditioner
   } else {
