@@ -276,11 +276,11 @@ class CholmodSolver final : public LinearSolver {
     part.columnStart.assign(1, 0);
     part.rows.clear();
     part.values.clear();
-    const int* ls = matrix_.outerIndexPtr();
-    const int* lr = matrix_.innerIndexPtr();
-    const double* lv = matrix_.valuePtr();
+    const int* ls = A.outerIndexPtr();
+    const int* lr = A.innerIndexPtr();
+    const double* lv = A.valuePtr();
     for (int g : part.global) {
-      for (int k = static_cast<int>(lowerBegin(matrix_, g) - lr); k < ls[g + 1]; ++k)
+      for (int k = static_cast<int>(lowerBegin(A, g) - lr); k < ls[g + 1]; ++k)
         if (cut_.side[lr[k]] == mine) {
           part.rows.push_back(local_[lr[k]]);
           part.values.push_back(lv[k]);
