@@ -31,9 +31,13 @@ struct FiberSet {
   // it turns 4x too fast there (that solve has no incompressibility). The aligned rotation
   // rate scales as lever / N^2, Jeffery's as 1 / N^2, so one value serves every aspect
   // ratio: 0.06, set on the aspect-4 and aspect-10 orbits with the pressure turning no
-  // fiber (mps/PressureCorrection.h): r_e 3.1 and 9.75 (0.04: 5.8 for N = 4, 0.08: 2.6);
-  // see scenes/README.md.
-  double lever = 0.06;
+  // fiber (mps/PressureCorrection.h): r_e 3.1 and 9.75 then. Since the collision guard
+  // leaves fibers alone (mps/CollisionGuard.h) the same value gives 2.85 and 7.7, the
+  // same at Courant 0.2, 0.6 and 0.9 within 4 %; a weaker lever is not safe from the step:
+  // 0.04 gives 3.9 and 10.3 at Courant 0.2, but aspect 10 comes to 13.8 at 0.6 and locks
+  // aligned at 0.9 (0.05 too). See scenes/README.md.
+  static constexpr double kDefaultLever = 0.06;
+  double lever = kDefaultLever;
   // Fluid clearance, in l0: after Bullet has moved the fibers, a fluid particle closer than
   // this to a fiber particle is moved out to it (see mps/FiberClearance.h). 0: off.
   double clearance = 0.5;

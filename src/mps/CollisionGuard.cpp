@@ -14,9 +14,11 @@ int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
   // Jacobi style (changes from the velocities before the guard): independent of order.
 #pragma omp parallel for schedule(static) reduction(+ : collisions)
   for (int i = 0; i < n; ++i) {
-    if (!isMovable(particles.kind[i])) continue;
+    // Fluid against fluid and walls only (see the header for why not fibers).
+    if (particles.kind[i] != ParticleKind::Fluid) continue;
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double r2, double) {
       if (r2 >= limit2) return;
+      if (particles.kind[j] == ParticleKind::Fiber) return;
       const Vec2 normal = r / std::sqrt(r2);
       const double approach = (particles.velocity[i] - particles.velocity[j]).dot(normal);
       if (approach <= 0.0) return;
@@ -29,7 +31,7 @@ int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
   }
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    if (!isMovable(particles.kind[i])) continue;
+    if (particles.kind[i] != ParticleKind::Fluid) continue;
     particles.velocity[i] += velocityChange[i];
     particles.position[i] += dt * velocityChange[i];
   }

@@ -1,8 +1,13 @@
 #pragma once
 // Guard against particles that come closer than a fraction of l0 (Koshizuka's collision
 // model): the approach velocity of such a pair is reduced to `restitution` of itself,
-// momentum conserving between movable particles (a fiber particle is as heavy as the
-// fiber density makes it), and walls act as infinitely heavy.
+// momentum conserving between fluid particles, and walls act as infinitely heavy.
+// Fiber particles take no part: Bullet keeps fibers apart and off the walls, the fiber
+// clearance keeps the fluid out of them (mps/FiberClearance.h). When the guard acted on
+// them, fluid particles sliding past a fiber kicked its particles one by one, and the kicks
+// summed to a torque that slowed its flip more the longer the step: aspect 10 in shear,
+// r_e 8.8, 9.7, 11.5, 13.2 at Courant 0.1, 0.2, 0.6, 0.9; without, 7.7, 7.7, 8.0 at
+// 0.2, 0.6, 0.9 (hydrodynamic lever 0.06).
 #include <vector>
 
 #include "core/ParticleSet.h"

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/Domain.h"
+#include "core/FiberSet.h"
 #include "analysis/FillMonitor.h"
 #include "analysis/LineProbe.h"
 #include "analysis/RegionOrientation.h"
@@ -68,7 +69,7 @@ struct FiberSpec {
   double density = 2540.0;
   int particlesPerFiber = 4;
   double friction = 0.0;
-  double lever = 0.06;
+  double lever = FiberSet::kDefaultLever;
   double clearance = 0.5;
   std::vector<ExplicitFiberSpec> explicitFibers;
   std::vector<FiberGenerateSpec> generate;

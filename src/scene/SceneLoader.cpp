@@ -148,7 +148,7 @@ void readFibers(JsonNode& top, FiberSpec& spec) {
   spec.density = fibers.number("density", 2540.0, Range::positive());
   spec.particlesPerFiber = static_cast<int>(fibers.integer("particles_per_fiber", 4, 2, 400));
   spec.friction = fibers.number("friction", 0.0, Range::nonNegative());
-  spec.lever = fibers.number("hydrodynamic_lever", 0.06, Range::closed(0.0, 1.0));
+  spec.lever = fibers.number("hydrodynamic_lever", FiberSet::kDefaultLever, Range::closed(0.0, 1.0));
   spec.clearance = fibers.number("fluid_clearance", 0.5, Range::closed(0.0, 0.8));
   for (JsonNode& f : fibers.objects("explicit", false)) {
     ExplicitFiberSpec fiber;
