@@ -1,4 +1,4 @@
-// Run time against error (not a test: writes figures). Runs three reference cases across
+// Run time against error (not a test: writes figures). Runs four reference cases across
 // families of settings and writes DIR/sweep.csv (case, family, setting, steps, wall
 // seconds, error) and DIR/sweep.svg (error against wall time, log-log, one colour per
 // family, the Pareto front of each case drawn through the points no faster run beats, the
@@ -7,10 +7,10 @@
 //               spacing, Courant, solver (CHOLMOD or CG and its tolerance), Stokes iterations
 //   couette     scenes/couette.json from rest at 0.09 Pa s to 0.02 s: L2 against the series
 //               solution, % of the plate speed; implicit and explicit viscosity, dt_max
-//   jeffery4    scenes/jeffery_ar4.json: RMS angle against Eq. 16 over the first quarter
-//               period, degrees; Courant, viscous solver
+//   jeffery4    scenes/jeffery_ar4.json and jeffery_ar10.json: RMS angle against Eq. 16
+//   jeffery10   over the first quarter period, degrees; Courant, solvers
 // Usage: bench_sweep [--out DIR] [--long]   (DIR default: sweep; --long adds l0 = 0.125 mm
-// for Poiseuille, about 35 minutes). About 10 minutes on 2 cores without --long.
+// for Poiseuille, about 35 minutes). About 20 minutes on 2 cores without --long.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -103,15 +103,20 @@ std::vector<Case> cases(bool longRuns) {
                                 {"fluid.viscosity_scheme=explicit", std::string("time.dt_max=") + dt}});
   all.push_back(couette);
 
-  Case jeffery{"jeffery4", "jeffery_ar4.json", "RMS angle, degrees", {}, nullptr, {}};
-  jeffery.error = [](const std::filesystem::path& dir) { return testing::jefferyQuarterRms(dir, 4, 500.0); };
-  jeffery.settings = {
-      {"default", "Courant 0.2, CG", {}, true},
-      {"courant", "Courant 0.1", {"time.courant=0.1"}},
-      {"courant", "Courant 0.3", {"time.courant=0.3"}},
-      {"solver", "CHOLMOD", {"fluid.viscosity_solver=cholmod", "pressure.solver=cholmod"}},
-  };
-  all.push_back(jeffery);
+  // The Jeffery orbits of aspect 4 and 10 (the ones ctest checks).
+  for (int n : {4, 10}) {
+    const std::string aspect = std::to_string(n);
+    Case jeffery{"jeffery" + aspect, "jeffery_ar" + aspect + ".json", "RMS angle, degrees", {}, nullptr, {}};
+    jeffery.error = [n](const std::filesystem::path& dir) { return testing::jefferyQuarterRms(dir, n, 500.0); };
+    jeffery.settings = {
+        {"default", "Courant 0.2, CG", {}, true},
+        {"courant", "Courant 0.1", {"time.courant=0.1"}},
+        {"courant", "Courant 0.3", {"time.courant=0.3"}},
+        {"courant", "Courant 0.6", {"time.courant=0.6"}},
+        {"solver", "CHOLMOD", {"fluid.viscosity_solver=cholmod", "pressure.solver=cholmod"}},
+    };
+    all.push_back(jeffery);
+  }
   return all;
 }
 
