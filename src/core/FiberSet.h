@@ -33,9 +33,10 @@ struct FiberSet {
   // ratio: 0.06, set on the aspect-4 and aspect-10 orbits with the pressure turning no
   // fiber (mps/PressureCorrection.h): r_e 3.1 and 9.75 then. Since the collision guard
   // leaves fibers alone (mps/CollisionGuard.h) the same value gives 2.85 and 7.7, the
-  // same at Courant 0.2, 0.6 and 0.9 within 4 %; a weaker lever is not safe from the step:
+  // same at Courant 0.2, 0.6 and 0.9 within 4 %; a weaker torque is not safe from the step:
   // 0.04 gives 3.9 and 10.3 at Courant 0.2, but aspect 10 comes to 13.8 at 0.6 and locks
-  // aligned at 0.9 (0.05 too). See scenes/README.md.
+  // aligned at 0.9 (0.05 too), and aspect 20 at Courant 0.9 with 0.06 as well.
+  // See scenes/README.md.
   static constexpr double kDefaultLever = 0.06;
   double lever = kDefaultLever;
   // Fluid clearance, in l0: after Bullet has moved the fibers, a fluid particle closer than
