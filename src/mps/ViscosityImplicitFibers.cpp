@@ -56,6 +56,45 @@ void copyBlock(const SparseMatrix& A, int firstColumn, int columns, int firstRow
   }
 }
 
+// The whole system [K 0 Bx; 0 K By; Bx' By' D] for an iterative solver, written column by
+// column: each block is compressed with sorted rows and they sit in increasing row ranges,
+// so every column comes out sorted: the same matrix as setFromTriplets gives, without its
+// serial sort of every entry.
+void coupleBlocks(const SparseMatrix& K, const SparseMatrix& Bx, const SparseMatrix& By, const SparseMatrix& D,
+                  SparseMatrix& out) {
+  const int layer = static_cast<int>(K.cols()), fibers = static_cast<int>(D.cols());
+  const SparseMatrix BxT = Bx.transpose(), ByT = By.transpose();
+  out.resize(2 * layer + fibers, 2 * layer + fibers);
+  out.resizeNonZeros(2 * K.nonZeros() + 2 * (Bx.nonZeros() + By.nonZeros()) + D.nonZeros());
+  int* start = out.outerIndexPtr();
+  int* row = out.innerIndexPtr();
+  double* value = out.valuePtr();
+  int k = 0, column = 0;
+  const auto append = [&](const SparseMatrix& A, int col, int rowShift) {
+    for (SparseMatrix::InnerIterator it(A, col); it; ++it, ++k) {
+      row[k] = static_cast<int>(it.row()) + rowShift;
+      value[k] = it.value();
+    }
+  };
+  for (int c = 0; c < layer; ++c) {
+    start[column++] = k;
+    append(K, c, 0);
+    append(BxT, c, 2 * layer);
+  }
+  for (int c = 0; c < layer; ++c) {
+    start[column++] = k;
+    append(K, c, layer);
+    append(ByT, c, 2 * layer);
+  }
+  for (int f = 0; f < fibers; ++f) {
+    start[column++] = k;
+    append(Bx, f, 0);
+    append(By, f, layer);
+    append(D, f, 2 * layer);
+  }
+  start[column] = k;
+}
+
 }  // namespace
 
 void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const Neighbourhood& nb, double nu,
@@ -203,27 +242,8 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     rotationFactor_.compute(rotationMatrix_);  // the Schur CG's preconditioner
   } else {
     // An iterative solver gains nothing from the split (each K solve would be a new
-    // iteration): it gets the whole matrix, [K 0 Bx; 0 K By; Bx' By' D].
-    triplets_.clear();
-    for (int col = 0; col < layer; ++col)
-      for (SparseMatrix::InnerIterator it(matrix_, col); it; ++it) {
-        triplets_.emplace_back(it.row(), col, it.value());
-        triplets_.emplace_back(layer + it.row(), layer + col, it.value());
-      }
-    for (int f = 0; f < fiberCount; ++f) {
-      for (SparseMatrix::InnerIterator it(couplingX_, f); it; ++it) {
-        triplets_.emplace_back(it.row(), 2 * layer + f, it.value());
-        triplets_.emplace_back(2 * layer + f, it.row(), it.value());
-      }
-      for (SparseMatrix::InnerIterator it(couplingY_, f); it; ++it) {
-        triplets_.emplace_back(layer + it.row(), 2 * layer + f, it.value());
-        triplets_.emplace_back(2 * layer + f, layer + it.row(), it.value());
-      }
-      for (SparseMatrix::InnerIterator it(rotationMatrix_, f); it; ++it)
-        triplets_.emplace_back(2 * layer + it.row(), 2 * layer + f, it.value());
-    }
-    coupledMatrix_.resize(2 * layer + fiberCount, 2 * layer + fiberCount);
-    coupledMatrix_.setFromTriplets(triplets_.begin(), triplets_.end());
+    // iteration): it gets the whole matrix.
+    coupleBlocks(matrix_, couplingX_, couplingY_, rotationMatrix_, coupledMatrix_);
   }
   // A rotation counts as settled when it changes the velocity at the fiber's ends by less
   // than a part in kRotationTolerance of the fastest velocity in the solve.
