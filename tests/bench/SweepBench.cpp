@@ -10,7 +10,7 @@
 //   jeffery4    scenes/jeffery_ar4.json and jeffery_ar10.json: RMS angle against Eq. 16
 //   jeffery10   over the first quarter period, degrees; Courant, solvers
 // Usage: bench_sweep [--out DIR] [--long]   (DIR default: sweep; --long adds l0 = 0.125 mm
-// for Poiseuille, about 35 minutes). About 20 minutes on 2 cores without --long.
+// for Poiseuille, about 35 minutes). About 12 minutes on 2 cores without --long.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
