@@ -22,9 +22,8 @@ int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
       const Vec2 normal = r / std::sqrt(r2);
       const double approach = (particles.velocity[i] - particles.velocity[j]).dot(normal);
       if (approach <= 0.0) return;
-      // i takes the share m_j / (m_i + m_j) of the exchange (all of it against a wall).
-      const double mi = solver.densityOf(particles.kind[i]), mj = solver.densityOf(particles.kind[j]);
-      const double share = isMovable(particles.kind[j]) ? mj / (mi + mj) : 1.0;
+      // Two fluid particles share the exchange equally; against a wall i takes all of it.
+      const double share = isMovable(particles.kind[j]) ? 0.5 : 1.0;
       velocityChange[i] -= (share * (1.0 + settings.restitution) * approach) * normal;
       ++collisions;
     });
