@@ -5,9 +5,9 @@
 
 namespace fibermps {
 
-ProgressLine::ProgressLine(bool quiet)
+ProgressLine::ProgressLine(bool quiet, long step, double time)
     : quiet_(quiet), terminal_(isatty(fileno(stderr)) != 0),
-      start_(std::chrono::steady_clock::now()), last_(start_) {}
+      start_(std::chrono::steady_clock::now()), last_(start_), lastStep_(step), startTime_(time) {}
 
 void ProgressLine::update(long step, double time, double endTime, double dt, std::size_t particles) {
   if (quiet_) return;
@@ -16,8 +16,10 @@ void ProgressLine::update(long step, double time, double endTime, double dt, std
   if (sinceLast < (terminal_ ? 0.25 : 5.0)) return;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
   const double stepsPerSecond = (step - lastStep_) / sinceLast;
-  const double eta = time > 0 ? elapsed * (endTime - time) / time : 0.0;
-  std::fprintf(stderr, "%sstep %ld  t = %.4g / %.4g s  dt = %.3g s  %zu particles  %.0f steps/s  ETA %.0f s%s",
+  const double done = time - startTime_;
+  const double eta = done > 0 ? elapsed * (endTime - time) / done : 0.0;
+  // two digits: the large scenes make one or two steps a second
+  std::fprintf(stderr, "%sstep %ld  t = %.4g / %.4g s  dt = %.3g s  %zu particles  %.2g steps/s  ETA %.0f s%s",
                terminal_ ? "\r" : "", step, time, endTime, dt, particles, stepsPerSecond, eta,
                terminal_ ? "\033[K" : "\n");
   std::fflush(stderr);

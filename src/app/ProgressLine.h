@@ -8,7 +8,9 @@ namespace fibermps {
 
 class ProgressLine {
  public:
-  explicit ProgressLine(bool quiet);
+  // step, time: where the run starts (a resumed run: where its checkpoint left it), so
+  // that the rate and the ETA count only the steps made here.
+  ProgressLine(bool quiet, long step, double time);
   void update(long step, double time, double endTime, double dt, std::size_t particles);
   void finish();
 
@@ -18,6 +20,7 @@ class ProgressLine {
   bool printed_ = false;
   std::chrono::steady_clock::time_point start_, last_;
   long lastStep_ = 0;
+  double startTime_ = 0.0;
 };
 
 }  // namespace fibermps

@@ -317,7 +317,7 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
       writeFrame(0.0);
       sampleOrientation(0.0, eps);
     }
-    ProgressLine progress(options.quiet);
+    ProgressLine progress(options.quiet, solver.stepCount(), time);
     while (time < end - eps) {
       if (interrupted) {
         progress.finish();
