@@ -18,9 +18,10 @@ void ProgressLine::update(long step, double time, double endTime, double dt, std
   const double stepsPerSecond = (step - lastStep_) / sinceLast;
   const double done = time - startTime_;
   const double eta = done > 0 ? elapsed * (endTime - time) / done : 0.0;
-  // two digits: the large scenes make one or two steps a second
-  std::fprintf(stderr, "%sstep %ld  t = %.4g / %.4g s  dt = %.3g s  %zu particles  %.2g steps/s  ETA %.0f s%s",
-               terminal_ ? "\r" : "", step, time, endTime, dt, particles, stepsPerSecond, eta,
+  // a decimal below 10: the large scenes make one or two steps a second
+  const int decimals = stepsPerSecond < 10.0 ? 1 : 0;
+  std::fprintf(stderr, "%sstep %ld  t = %.4g / %.4g s  dt = %.3g s  %zu particles  %.*f steps/s  ETA %.0f s%s",
+               terminal_ ? "\r" : "", step, time, endTime, dt, particles, decimals, stepsPerSecond, eta,
                terminal_ ? "\033[K" : "\n");
   std::fflush(stderr);
   printed_ = true;
