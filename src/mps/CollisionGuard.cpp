@@ -3,9 +3,8 @@
 namespace fibermps {
 
 int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
-                        const SolverSettings& solver, double dt,
+                        const CollisionSettings& settings, double dt,
                         std::vector<Vec2>& velocityChange) {
-  const CollisionSettings& settings = solver.collision;
   const int n = static_cast<int>(particles.size());
   const double limit = settings.distanceRatio * nb.kernel.l0;
   const double limit2 = limit * limit;

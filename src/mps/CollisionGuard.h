@@ -18,6 +18,6 @@ namespace fibermps {
 
 // Returns the number of colliding pairs seen (each pair counted from both sides).
 int applyCollisionGuard(ParticleSet& particles, const Neighbourhood& nb,
-                        const SolverSettings& settings, double dt, std::vector<Vec2>& scratch);
+                        const CollisionSettings& settings, double dt, std::vector<Vec2>& scratch);
 
 }  // namespace fibermps

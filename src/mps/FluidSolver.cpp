@@ -173,7 +173,7 @@ StepOutcome FluidSolver::step(double dt) {
   {
     ScopedStageTimer t(timers_, "correction");
     stats_.correctionsLimited += correctWithPressureGradient(particles_, nb, settings_, dt, scratch_);
-    applyCollisionGuard(particles_, nb, settings_, dt, scratch_);
+    applyCollisionGuard(particles_, nb, settings_.collision, dt, scratch_);
     if (withStokes) {  // the pressure of the fluid is P + Q; the next Q starts from it
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);
       stokesPressure_.carryOver(particles_);
