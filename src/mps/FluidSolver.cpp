@@ -76,8 +76,8 @@ bool FluidSolver::updateNumberDensity(std::string& problem) {
     searchPosition_ = particles_.position;
     ++stats_.neighbourRebuilds;
   }
-  const Neighbourhood nb{particles_.position, neighbours_, kernel_, domain_};
-  numberDensity(nb, particles_.pnd, neighbourCount_);
+  numberDensity(Neighbourhood{particles_.position, neighbours_, kernel_, domain_}, particles_.pnd,
+                neighbourCount_, support_, supportBuffers_);
   return true;
 }
 
@@ -96,7 +96,11 @@ StepOutcome FluidSolver::step(double dt) {
       return {false, out.str()};
     }
   }
-  const Neighbourhood nb{particles_.position, neighbours_, kernel_, domain_};
+  // The operators at r* (number density to correction) visit support_, the pairs within
+  // re there; the rest visit the whole list. (At r^k support_ saved the predictor's two
+  // passes less than it cost: 1.0 against 1.15 s of the T-bifurcation's first 0.1 s.)
+  const Neighbourhood wide{particles_.position, neighbours_, kernel_, domain_};
+  const Neighbourhood nb{particles_.position, support_, kernel_, domain_};
   const double density = settings_.fluid.density;
   const bool implicitStep = !usesExplicitViscosity(settings_, kernel_, dt);
   const bool withStokes = implicitStep && settings_.fluid.stokesIterations > 0;
@@ -106,7 +110,7 @@ StepOutcome FluidSolver::step(double dt) {
   }
   if (clearsFibers()) {
     ScopedStageTimer t(timers_, "fiber clearance");
-    stats_.fluidMovedOutOfFibers += keepFluidOutOfFibers(particles_, nb, fibers_->clearance * kernel_.l0, scratch_);
+    stats_.fluidMovedOutOfFibers += keepFluidOutOfFibers(particles_, wide, fibers_->clearance * kernel_.l0, scratch_);
   }
   if (hasGravity()) {
     ScopedStageTimer t(timers_, "gravity");
@@ -116,13 +120,13 @@ StepOutcome FluidSolver::step(double dt) {
     ScopedStageTimer t(timers_, "predictor");
     const double nu = settings_.fluid.kinematicViscosity();
     if (!implicitStep) {
-      predictExplicitViscosity(particles_, nb, settings_, dt, scratch_);
+      predictExplicitViscosity(particles_, wide, settings_, dt, scratch_);
       ++stats_.explicitViscositySteps;
     } else {
       const ImplicitViscosityReport report =
-          withStokes ? stokesPressure_.predict(particles_, nb, implicitViscosity_, nu,
+          withStokes ? stokesPressure_.predict(particles_, wide, implicitViscosity_, nu,
                                                settings_.fluid.viscosity, density, dt)
-                     : implicitViscosity_.predict(particles_, nb, nu, Vec2::Zero(), dt);
+                     : implicitViscosity_.predict(particles_, wide, nu, Vec2::Zero(), dt);
       ++stats_.implicitViscositySteps;
       stats_.viscosityIterationsTotal += report.iterations;
       stats_.rigidFibersLastStep = report.rigidFibers;
@@ -173,7 +177,7 @@ StepOutcome FluidSolver::step(double dt) {
   {
     ScopedStageTimer t(timers_, "correction");
     stats_.correctionsLimited += correctWithPressureGradient(particles_, nb, settings_, dt, scratch_);
-    applyCollisionGuard(particles_, nb, settings_.collision, dt, scratch_);
+    applyCollisionGuard(particles_, wide, settings_.collision, dt, scratch_);
     if (withStokes) {  // the pressure of the fluid is P + Q; the next Q starts from it
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);
       stokesPressure_.carryOver(particles_);

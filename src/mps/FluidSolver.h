@@ -71,8 +71,8 @@ class FluidSolver {
   void searchNeighbours();
   bool clearsFibers() const { return fibers_ && fibers_->clearance > 0.0; }
   bool hasGravity() const { return settings_.gravity.squaredNorm() > 0.0; }
-  // Number density at r*; false (with the diagnosis in problem) when the predictor has
-  // thrown a particle out of the domain or produced non-finite positions.
+  // Number density and support_ at r*; false (with the diagnosis in problem) when the
+  // predictor has thrown a particle out of the domain or produced non-finite positions.
   bool updateNumberDensity(std::string& problem);
 
   ParticleSet& particles_;
@@ -89,7 +89,9 @@ class FluidSolver {
   bool findsFreeSurface_ = true;  // false: the fluid fills its container
 
   CellGrid grid_;
-  NeighbourList neighbours_;
+  NeighbourList neighbours_;  // within the search radius: re and a skin
+  NeighbourList support_;     // of those, the pairs within re at r* (numberDensity)
+  RowBuffers<int> supportBuffers_;
   PressureSystem pressure_;
   std::vector<Vec2> searchPosition_;
   std::vector<Vec2> scratch_;

@@ -19,4 +19,22 @@ void numberDensity(const Neighbourhood& nb, std::vector<double>& pnd, std::vecto
   }
 }
 
+void numberDensity(const Neighbourhood& wide, std::vector<double>& pnd, std::vector<int>& count,
+                   NeighbourList& support, RowBuffers<int>& buffers) {
+  const int n = static_cast<int>(wide.position.size());
+  pnd.resize(n);
+  count.resize(n);
+  support.index.clear();
+  appendRows(n, buffers, support.index, &support.offset, [&](int i, std::vector<int>& row) {
+    const std::size_t first = row.size();
+    double sum = 0.0;
+    forEachNeighbour(wide, i, AllNeighbours{}, [&](int j, const Vec2&, double, double w) {
+      sum += w;
+      row.push_back(j);
+    });
+    pnd[i] = sum;
+    count[i] = static_cast<int>(row.size() - first);
+  });
+}
+
 }  // namespace fibermps

@@ -25,6 +25,9 @@ struct AllNeighbours {
   bool operator()(int) const { return true; }
 };
 
+// A pair the operators count: closer than re, and not on top of each other.
+inline bool withinSupport(double r2, double re2) { return r2 < re2 && r2 != 0.0; }
+
 // Calls f(j, r_ij, |r_ij|^2, w_ij) for each neighbour j of i within re that include(j)
 // accepts; the neighbour list may reach further (its skin), those pairs are skipped.
 template <class Include, class F>
@@ -35,13 +38,20 @@ void forEachNeighbour(const Neighbourhood& nb, int i, Include include, F&& f) {
     if (!include(j)) continue;
     const Vec2 r = nb.displacement(i, j);
     const double r2 = r.squaredNorm();
-    if (r2 >= re2 || r2 == 0.0) continue;
+    if (!withinSupport(r2, re2)) continue;
     f(j, r, r2, nb.kernel.weight(std::sqrt(r2)));
   }
 }
 
+
 // n_i and the number of neighbours within re, for every particle.
 void numberDensity(const Neighbourhood& nb, std::vector<double>& pnd, std::vector<int>& count);
+// numberDensity over wide, and in the same pass the pairs it counted, in wide's order:
+// every operator at these positions over support makes exactly the calls, in the same
+// order, that it makes over wide, without testing the skin's pairs again (over half of a
+// list whose skin is one spacing, at Courant 0.4).
+void numberDensity(const Neighbourhood& wide, std::vector<double>& pnd, std::vector<int>& count,
+                   NeighbourList& support, RowBuffers<int>& buffers);
 
 // Eq. 3 with phi_i replaced by phiRef (phiRef = phi_i is the plain model; the minimum
 // over the neighbourhood gives the repulsive minimum-pressure form).

@@ -115,4 +115,48 @@ TEST(Operators, PeriodicSeamsGiveFullSupport) {
   }
 }
 
+// The solver searches with a skin and lets the operators at r* visit only the pairs
+// within re (numberDensity's support list): they must give the same bits as over the
+// whole list, on a shaken lattice across a periodic seam.
+TEST(Operators, SupportListGivesTheSameBitsAsTheWholeList) {
+  const double l0 = 0.25e-3;
+  Domain domain;
+  domain.lo = Vec2(0, 0);
+  domain.hi = Vec2(12 * l0, 9 * l0);
+  domain.periodic[0] = true;
+  std::vector<Vec2> position;
+  for (int j = 0; j < 9; ++j)
+    for (int i = 0; i < 12; ++i) {
+      const double shake = 0.3 * l0 * std::sin(7.0 * i + 3.0 * j);
+      position.emplace_back((i + 0.5) * l0 + shake, (j + 0.5) * l0 - 0.5 * shake);
+    }
+  const Kernel kernel = makeKernel(l0, 2.1);
+  CellGrid grid;
+  NeighbourList wideList, support;
+  RowBuffers<int> buffers;
+  grid.build(position, domain, kernel.re + l0);
+  grid.findNeighbours(position, domain, kernel.re + l0, wideList);
+  const Neighbourhood wide{position, wideList, kernel, domain};
+  std::vector<double> pndWide, pnd;
+  std::vector<int> countWide, count;
+  numberDensity(wide, pndWide, countWide);
+  numberDensity(wide, pnd, count, support, buffers);
+  const Neighbourhood tight{position, support, kernel, domain};
+  std::vector<double> phi;
+  for (const Vec2& p : position) phi.push_back(std::cos(900.0 * p.x()) + p.y() * 4e3);
+  std::size_t skipped = 0;
+  for (std::size_t i = 0; i < position.size(); ++i) {
+    const int n = static_cast<int>(i);
+    EXPECT_EQ(pnd[i], pndWide[i]);
+    EXPECT_EQ(count[i], countWide[i]);
+    EXPECT_EQ(support.end(n) - support.begin(n), count[i]);
+    skipped += wideList.end(n) - wideList.begin(n) - count[i];
+    const Vec2 g = gradientAt(tight, n, phi, phi[i]), gWide = gradientAt(wide, n, phi, phi[i]);
+    EXPECT_EQ(g.x(), gWide.x());
+    EXPECT_EQ(g.y(), gWide.y());
+    EXPECT_EQ(laplacianAt(tight, n, phi), laplacianAt(wide, n, phi));
+  }
+  EXPECT_GT(skipped, position.size());  // the skin did hold pairs to leave out
+}
+
 }  // namespace fibermps
