@@ -17,7 +17,7 @@ void StokesPressure::carryOver(const ParticleSet& p) {
 
 void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb) {
   // The predictor moves no particle, so the operators' coefficients hold for every
-  // iteration: found once, without the neighbour list's skin.
+  // iteration: found once, without the neighbour list's skin (support_ keeps the pairs).
   const std::size_t n = p.size();
   const double scale = Kernel::dim / nb.kernel.n0;
   pairs_.clear();
@@ -26,6 +26,11 @@ void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb)
       row.push_back({j, isMovable(p.kind[j]), w, Vec2((scale * w / r2) * r)});
     });
   });
+  support_.offset = pairStart_;
+  support_.index.resize(pairs_.size());
+  const int count = static_cast<int>(pairs_.size());
+#pragma omp parallel for schedule(static)
+  for (int s = 0; s < count; ++s) support_.index[s] = pairs_[s].j;
 }
 
 void StokesPressure::addMovableNeighbours(std::size_t i, double& sum, double& weight) const {
@@ -57,7 +62,8 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   startPosition_ = p.position;
   force_.assign(n, Vec2::Zero());
   collectPairs(p, nb);
-  viscosity.assemble(p, nb, nu, Vec2::Zero(), dt);
+  // The viscous assembly visits the same pairs: over them it skips none of the skin's.
+  viscosity.assemble(p, Neighbourhood{nb.position, support_, nb.kernel, nb.domain}, nu, Vec2::Zero(), dt);
   // Q is solved on the movable particles and extended to the walls beside them; its
   // divergence sees every neighbour, so walls still hold the fluid.
   const auto solving = [&](std::size_t i) { return isMovable(p.kind[i]) && !p.freeSurface[i]; };

@@ -75,6 +75,7 @@ class StokesPressure {
   std::vector<Pair> pairs_;               // within re, grouped by particle
   std::vector<int> pairStart_;            // pairs of i: [pairStart_[i], pairStart_[i + 1])
   RowBuffers<Pair> rowBuffers_;           // collectPairs' per-thread rows
+  NeighbourList support_;                 // the pairs' j, for the viscous assembly
 
   void collectPairs(const ParticleSet& particles, const Neighbourhood& nb);
   void extendToWalls(const ParticleSet& particles);
