@@ -25,13 +25,25 @@ void numberDensity(const Neighbourhood& wide, std::vector<double>& pnd, std::vec
   pnd.resize(n);
   count.resize(n);
   support.index.clear();
+  const double re2 = wide.kernel.re * wide.kernel.re;
   appendRows(n, buffers, support.index, &support.offset, [&](int i, std::vector<int>& row) {
+    // Without a branch: whether a pair of the skin is in or out is a coin toss for the
+    // branch predictor, and its misses took most of the pass.
     const std::size_t first = row.size();
+    row.resize(first + (wide.list.end(i) - wide.list.begin(i)));
+    int* kept = row.data() + first;
+    int k = 0;
+    for (int s = wide.list.begin(i); s < wide.list.end(i); ++s) {
+      const int j = wide.list.index[s];
+      kept[k] = j;
+      k += withinSupport(wide.displacement(i, j).squaredNorm(), re2) ? 1 : 0;
+    }
+    row.resize(first + k);
+    // Summed in a loop of its own: beside push_back the sum went through memory and every
+    // square root and division waited for the one before.
     double sum = 0.0;
-    forEachNeighbour(wide, i, AllNeighbours{}, [&](int j, const Vec2&, double, double w) {
-      sum += w;
-      row.push_back(j);
-    });
+    for (std::size_t k = first; k < row.size(); ++k)
+      sum += wide.kernel.weight(std::sqrt(wide.displacement(i, row[k]).squaredNorm()));
     pnd[i] = sum;
     count[i] = static_cast<int>(row.size() - first);
   });
