@@ -88,12 +88,20 @@ void CellGrid::findNeighbours(const std::vector<Vec2>& position, const Domain& d
         while (last + 1 < nxs && xs[last + 1] == xs[last] + 1) ++last;
         const int rowStart = ys[b] * cells_[0];
         const int from = cellStart_[rowStart + xs[a]], to = cellStart_[rowStart + xs[last] + 1];
+        // Without a branch: a third of the candidates are kept, a coin toss for the branch
+        // predictor, whose misses took most of the search.
+        const std::size_t first = row.size();
+        row.resize(first + (to - from));
+        int* kept = row.data() + first;
+        int k = 0;
         for (int s = from; s < to; ++s) {
           Vec2 d = sortedPosition_[s] - pi;
           if (anyPeriodic) d = domain.minimumImage(d);
           const int j = sortedParticle_[s];
-          if (d.squaredNorm() < r2 && j != i) row.push_back(j);
+          kept[k] = j;
+          k += d.squaredNorm() < r2 && j != i ? 1 : 0;
         }
+        row.resize(first + k);
         a = last + 1;
       }
     }
