@@ -58,7 +58,6 @@ void forEachNeighbour(const Neighbourhood& nb, int i, Include include, F&& f) {
   }
 }
 
-
 // n_i and the number of neighbours within re, for every particle.
 void numberDensity(const Neighbourhood& nb, std::vector<double>& pnd, std::vector<int>& count);
 // numberDensity over wide, and in the same pass the pairs it counted, in wide's order:
