@@ -42,10 +42,10 @@ void numberDensity(const Neighbourhood& wide, std::vector<double>& pnd, std::vec
     // Summed in a loop of its own: beside push_back the sum went through memory and every
     // square root and division waited for the one before.
     double sum = 0.0;
-    for (std::size_t k = first; k < row.size(); ++k)
-      sum += wide.kernel.weight(std::sqrt(wide.displacement(i, row[k]).squaredNorm()));
+    for (int m = 0; m < k; ++m)
+      sum += wide.kernel.weight(std::sqrt(wide.displacement(i, kept[m]).squaredNorm()));
     pnd[i] = sum;
-    count[i] = static_cast<int>(row.size() - first);
+    count[i] = k;
   });
 }
 
