@@ -14,6 +14,7 @@ add_library(fibermps_mps
   SparseAssembly.cpp
   StabilityCheck.cpp
   StokesPressure.cpp
+  VelocityGradient.cpp
   TimeStep.cpp
   ViscosityExplicit.cpp
   ViscosityImplicit.cpp
