@@ -25,7 +25,7 @@ fibermps_test(core_test LABEL unit
 fibermps_test(mps_test LABEL unit
   SOURCES unit/OperatorsTest.cpp unit/PressurePoissonTest.cpp unit/InflowEmitterTest.cpp unit/WallMotionTest.cpp
           unit/FreeSurfaceTest.cpp unit/ViscosityImplicitTest.cpp unit/DirectSolverTest.cpp
-          unit/SparseAssemblyTest.cpp
+          unit/SparseAssemblyTest.cpp unit/VelocityGradientTest.cpp
   LIBS fibermps_mps)
 fibermps_test(scene_test LABEL unit
   SOURCES unit/SceneLoaderTest.cpp unit/GeometryTest.cpp unit/FiberPlacementTest.cpp LIBS fibermps_scene)
@@ -36,6 +36,7 @@ fibermps_test(rigid_test LABEL unit
   SOURCES unit/BulletWorld2DTest.cpp unit/FiberCouplerTest.cpp LIBS fibermps_rigid)
 fibermps_test(analysis_test LABEL unit
   SOURCES unit/OrientationStatsTest.cpp unit/JefferyOrbitTest.cpp unit/FillMonitorTest.cpp
+          unit/OrientationDistributionTest.cpp unit/InteractionFitTest.cpp
   LIBS fibermps_analysis)
 fibermps_test(cli_test LABEL unit
   SOURCES unit/CliTest.cpp LIBS fibermps_core)
@@ -74,6 +75,9 @@ fibermps_test(t_bifurcation_test LABEL validation TIMEOUT 600
   SOURCES validation/TBifurcationTest.cpp LIBS fibermps_app_lib)
 fibermps_test(stability_test LABEL validation TIMEOUT 300
   SOURCES validation/StabilityTest.cpp LIBS fibermps_app_lib)
+fibermps_test(orientation_model_test LABEL validation TIMEOUT 300
+  SOURCES validation/OrientationModelTest.cpp LIBS fibermps_app_lib)
+add_dependencies(orientation_model_test fibermps)
 fibermps_test(stages_test LABEL validation TIMEOUT 120
   SOURCES validation/StagesTest.cpp LIBS fibermps_app_lib)
 fibermps_test(threads_test LABEL validation TIMEOUT 300

@@ -14,6 +14,7 @@
 #include "core/Kernel.h"
 #include "core/Parallel.h"
 #include "analysis/FillMonitor.h"
+#include "analysis/FlowAnalysis.h"
 #include "analysis/LineProbe.h"
 #include "analysis/OrientationPlot.h"
 #include "analysis/RegionOrientation.h"
@@ -91,6 +92,14 @@ std::string describeScene(const LoadedScene& loaded) {
   if (s.fibers.inflow.enabled)
     out << " Fibers enter with the resin: " << 100 * s.fibers.inflow.volumeFraction << " % of the inserted particles, "
         << s.fibers.inflow.orientation << (s.fibers.inflow.orientation == "fixed" ? " angle" : "") << " orientation.";
+  if (s.orientationModel.enabled) {
+    const OrientationModelSpec& m = s.orientationModel;
+    out << " Orientation model on the fluid particles (velocity gradient and orientation model stages): r = "
+        << m.aspectRatio << ", " << m.cells << " cells, " << m.initial
+        << (m.initial == "aligned" ? " at " + std::to_string(m.angleDeg) + " deg" : "") << " start, C_I =";
+    for (double c : m.interaction) out << " " << c;
+    out << ".";
+  }
   return out.str();
 }
 
@@ -116,6 +125,17 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
   FluidSolver& solver = simulation.fluid();
   const Kernel& kernel = solver.kernel();
   summary.stages = simulation.stages();
+  // Gradient fields and the orientation model, only when the scene asks for them.
+  std::unique_ptr<FlowAnalysis> flow;
+  {
+    FlowAnalysisSpec spec;
+    spec.fields = flowFields(scene.output.fields);
+    spec.model = scene.orientationModel;
+    spec.injectionSpeed = scene.solver.inflow.speed;
+    if (spec.needed()) flow = std::make_unique<FlowAnalysis>(spec, kernel, loaded.geometry.domain);
+  }
+  if (flow)
+    for (const std::string& stage : flow->stages()) summary.stages.push_back(stage);
   summary.stages.push_back("output");
 
   std::unique_ptr<JefferyTracker> jeffery;
@@ -139,7 +159,8 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
   // Takes the samples due up to `upTo` (all of them when a run stops early), at `time`.
   const auto sampleOrientation = [&](double time, double upTo) {
     for (; nextOrientation < orientationTimes.size() && orientationTimes[nextOrientation] <= upTo; ++nextOrientation) {
-      const std::vector<RegionSample> now = sampleRegions(simulation.fibers(), scene.orientation.regions, time);
+      std::vector<RegionSample> now = sampleRegions(simulation.fibers(), scene.orientation.regions, time);
+      if (flow && flow->model()) addModelTensors(*flow->model(), particles, scene.orientation.regions, now);
       orientationSamples.insert(orientationSamples.end(), now.begin(), now.end());
     }
   };
@@ -253,6 +274,7 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
     for (const LineProbe& probe : probes) probe.saveState(out);
     if (fill) fill->saveState(out);
     simulation.saveState(out);
+    if (flow) flow->saveState(out);
   };
   if (resume) {  // the scene and the checkpoint's schedule were read by resumeRun
     try {
@@ -271,6 +293,7 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
       for (LineProbe& probe : probes) probe.loadState(in);
       if (fill) fill->loadState(in);
       simulation.loadState(in);
+      if (flow) flow->loadState(in);
       if (!in.atEnd()) throw StateError("checkpoint has " + std::to_string(resume->offset()) +
                                         " bytes of state and more after them");
     } catch (const std::exception& e) {
@@ -301,7 +324,7 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
     const auto writeFrameOf = [&](const ParticleSet& state, const FiberSet& fibers, double time) {
       lastFrameTime = time;
       ScopedStageTimer t(solver.timers(), "output");
-      frames->write(state, time);
+      frames->write(state, time, flow ? flow->frameFields(state, fibers) : std::vector<NamedField>{});
       if (fiberFrames) fiberFrames->write(fibers, time);
       summary.framesWritten = frames->framesWritten();
     };
@@ -364,6 +387,7 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
                                       " s; the last frame, t = " + std::to_string(time) +
                                       " s, is the state before this step)", 3);
       }
+      if (flow) flow->afterStep(particles, dt, solver.timers());
       time += dt;
       if (std::abs(time - nextEvent) <= eps) time = nextEvent;
       if (jeffery) jeffery->sample(time, simulation.fibers());

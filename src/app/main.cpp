@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "app/Ensemble.h"
+#include "app/FitCommand.h"
 #include "app/Runner.h"
 #include "core/HeapPolicy.h"
 #include "core/Parallel.h"
@@ -28,6 +29,7 @@ const char* kUsage =
     "       fibermps ensemble SCENE.json --runs N [--jobs J] [--threads T] [--seed0 S] [--out DIR]\n"
     "                [--set ...]\n"
     "       fibermps merge RUN_DIR... [--out FILE]\n"
+    "       fibermps fit-ci RESULT_DIR [--out FILE.svg]\n"
     "       fibermps --help | --version\n"
     "\n"
     "  run     validate the scene, run it, write frames (DIR/frames.pvd), summary.json\n"
@@ -43,6 +45,9 @@ const char* kUsage =
     "          merge their orientation statistics into DIR/orientation.csv\n"
     "  merge   merge RUN_DIR/orientation.csv of runs made elsewhere into FILE\n"
     "          (default orientation_merged.csv) and print the table\n"
+    "  fit-ci  the interaction coefficient C_I of each region of a run or ensemble whose\n"
+    "          scene has analysis.orientation_model: where the model's a11 meets the\n"
+    "          fibers' (table, and the chart RESULT_DIR/fit_ci.svg)\n"
     "  --threads  threads for the per-particle loops of a run (default: every core;\n"
     "          ensemble: the cores shared between the jobs); results do not depend on it\n"
     "  --set   override one scene value before validation, e.g. --set time.end=0.5\n"
@@ -118,6 +123,23 @@ int main(int argc, char** argv) {
     }
     if (dirs.empty()) return usageError("merge needs at least one RUN_DIR");
     return mergeRunDirectories(dirs, out);
+  }
+  if (args[0] == "fit-ci") {
+    std::string dir, svg;
+    for (std::size_t k = 1; k < args.size(); ++k) {
+      if (args[k] == "--out") {
+        if (k + 1 >= args.size()) return usageError("--out needs a file");
+        svg = args[++k];
+      } else if (!args[k].empty() && args[k][0] == '-') {
+        return usageError("unknown option \"" + args[k] + "\" for fit-ci");
+      } else if (dir.empty()) {
+        dir = args[k];
+      } else {
+        return usageError("more than one RESULT_DIR given (\"" + dir + "\", \"" + args[k] + "\")");
+      }
+    }
+    if (dir.empty()) return usageError("fit-ci needs the RESULT_DIR of a run or an ensemble");
+    return fitInteractionCommand(dir, svg);
   }
   if (args[0] == "ensemble") {
     EnsembleOptions e;

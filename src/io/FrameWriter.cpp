@@ -31,7 +31,7 @@ bool wants(const std::vector<std::string>& fields, const char* name) {
 }  // namespace
 
 void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fields,
-                       const std::string& path) {
+                       const std::string& path, const std::vector<NamedField>& extra) {
   const std::size_t n = p.size();
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();  // float32 would lose digits at millimetre scale
@@ -68,6 +68,12 @@ void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fie
   if (wants(fields, "free_surface"))
     addScalarArray<vtkUnsignedCharArray>(data, "free_surface", n,
                                     [&](std::size_t i) { return p.freeSurface[i]; });
+  for (const NamedField& field : extra) {
+    if (field.values.size() != n)
+      throw std::runtime_error("field " + field.name + " has " + std::to_string(field.values.size()) +
+                               " values for " + std::to_string(n) + " particles");
+    addScalarArray<vtkDoubleArray>(data, field.name.c_str(), n, [&](std::size_t i) { return field.values[i]; });
+  }
 
   writePolyDataFile(poly, path);
 }
@@ -75,8 +81,8 @@ void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fie
 FrameWriter::FrameWriter(std::string outputDir, std::vector<std::string> fields)
     : series_(std::move(outputDir), "frames", "frame"), fields_(std::move(fields)) {}
 
-void FrameWriter::write(const ParticleSet& particles, double time) {
-  writeParticlesVtp(particles, fields_, series_.nextPath());
+void FrameWriter::write(const ParticleSet& particles, double time, const std::vector<NamedField>& extra) {
+  writeParticlesVtp(particles, fields_, series_.nextPath(), extra);
   series_.added(time);
 }
 

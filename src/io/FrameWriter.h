@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/NamedField.h"
 #include "core/ParticleSet.h"
 #include "io/VtpSeries.h"
 
@@ -14,8 +15,9 @@ class FrameWriter {
  public:
   // fields: names from knownOutputFields(); "id" is always written.
   FrameWriter(std::string outputDir, std::vector<std::string> fields);
-  // Throws std::runtime_error when a file cannot be written.
-  void write(const ParticleSet& particles, double time);
+  // Throws std::runtime_error when a file cannot be written. extra: fields computed
+  // elsewhere (analysis/FlowAnalysis), one value per particle, written as they are.
+  void write(const ParticleSet& particles, double time, const std::vector<NamedField>& extra = {});
   long framesWritten() const { return series_.size(); }
   void saveState(StateWriter& out) const { series_.saveState(out); }
   void loadState(StateReader& in) { series_.loadState(in); }
@@ -27,6 +29,6 @@ class FrameWriter {
 
 // Writes one particle set to a .vtp file (atomically); used by FrameWriter.
 void writeParticlesVtp(const ParticleSet& particles, const std::vector<std::string>& fields,
-                       const std::string& path);
+                       const std::string& path, const std::vector<NamedField>& extra = {});
 
 }  // namespace fibermps

@@ -7,6 +7,7 @@
 #include "core/FiberSet.h"
 #include "analysis/FillMonitor.h"
 #include "analysis/LineProbe.h"
+#include "analysis/OrientationModel.h"
 #include "analysis/RegionOrientation.h"
 #include "core/ParticleSet.h"
 #include "mps/Settings.h"
@@ -105,11 +106,16 @@ struct Scene {
   OutputSpec output;
   std::vector<LineProbeSpec> probes;
   OrientationSpec orientation;
+  OrientationModelSpec orientationModel;
   FillSpec fill;
   std::string resolvedJson;  // the scene with every default filled in
 };
 
-// Names of the per-particle fields a frame can hold.
+// Names of the per-particle fields a frame can hold, and those it holds by default (the
+// others cost a velocity gradient or the orientation model, so a scene asks for them).
 const std::vector<std::string>& knownOutputFields();
+const std::vector<std::string>& defaultOutputFields();
+// Whether a frame field needs the velocity gradient.
+bool needsVelocityGradient(const std::string& field);
 
 }  // namespace fibermps

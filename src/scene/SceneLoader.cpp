@@ -17,10 +17,25 @@ namespace fibermps {
 
 using nlohmann::json;
 
-const std::vector<std::string>& knownOutputFields() {
+const std::vector<std::string>& defaultOutputFields() {
   static const std::vector<std::string> fields = {"velocity", "pressure", "pnd",
                                                   "kind", "fiber_id", "free_surface"};
   return fields;
+}
+
+const std::vector<std::string>& knownOutputFields() {
+  static const std::vector<std::string> fields = [] {
+    std::vector<std::string> all = defaultOutputFields();
+    for (const char* f : {"shear_rate", "vorticity", "relative_speed", "a11", "a12", "orientation_angle"})
+      all.push_back(f);
+    return all;
+  }();
+  return fields;
+}
+
+bool needsVelocityGradient(const std::string& field) {
+  return field == "shear_rate" || field == "vorticity" || field == "a11" || field == "a12" ||
+         field == "orientation_angle";
 }
 
 namespace {
@@ -278,7 +293,7 @@ Scene readScene(const json& root, SceneErrors& errors) {
   JsonNode output = top.object("output");
   const double end = s.time.end > 0 ? s.time.end : 1.0;
   scene.output.every = output.number("every", end / 50.0, Range::positive());
-  scene.output.fields = output.texts("fields", knownOutputFields(), knownOutputFields());
+  scene.output.fields = output.texts("fields", defaultOutputFields(), knownOutputFields());
   output.rejectUnknownKeys();
 
   JsonNode analysis = top.object("analysis");
@@ -339,6 +354,37 @@ Scene readScene(const json& root, SceneErrors& errors) {
     scene.jeffery.shearRate = jeffery->number("shear_rate", std::nullopt, Range::positive());
     jeffery->rejectUnknownKeys();
     if (!scene.fibers.present) analysis.error("jeffery", "needs fibers (the scene has no \"fibers\" section)");
+  }
+  if (std::optional<JsonNode> section = analysis.optionalObject("orientation_model")) {
+    JsonNode& m = *section;
+    OrientationModelSpec& spec = scene.orientationModel;
+    spec.enabled = true;
+    const std::optional<double> fiberAspect =
+        scene.fibers.present ? std::optional<double>(scene.fibers.particlesPerFiber) : std::nullopt;
+    spec.aspectRatio = m.number("aspect_ratio", fiberAspect, Range{1.0, 1e6, false, false});
+    spec.interaction = m.numbers("interaction", {0.0}, Range::closed(0.0, 1.0));
+    if (spec.interaction.empty()) m.error("interaction", "expected at least one C_I, e.g. [0, 0.002, 0.01]");
+    spec.cells = static_cast<int>(m.integer("cells", 120, 12, 1440));
+    const std::string initial =
+        m.choice("initial", scene.fibers.inflow.enabled ? "inlet" : "isotropic", {"isotropic", "aligned", "inlet"});
+    spec.angleDeg = m.number("angle_deg", 0.0, Range::closed(-360.0, 360.0));
+    spec.initial = initial;
+    if (initial == "inlet") {
+      // The inflow fibers' orientation: random is isotropic, the others aligned.
+      const InflowFiberSpec& in = scene.fibers.inflow;
+      if (!in.enabled) m.error("initial", "\"inlet\" takes the orientation of fibers.inflow, which the scene has not");
+      spec.initial = in.orientation == "random" ? "isotropic" : "aligned";
+      const Vec2 d = s.inflow.direction;
+      spec.angleDeg = in.orientation == "fixed" ? in.angleDeg : std::atan2(d.y(), d.x()) * 180.0 / 3.14159265358979323846;
+    }
+    m.rejectUnknownKeys();
+  }
+  for (const std::string& field : scene.output.fields) {
+    const bool model = field == "a11" || field == "a12" || field == "orientation_angle";
+    if (model && !scene.orientationModel.enabled)
+      output.error("fields", "\"" + field + "\" is a field of the orientation model: add analysis.orientation_model");
+    if (field == "relative_speed" && !s.inflow.enabled)
+      output.error("fields", "\"relative_speed\" is the speed over the injection speed: the scene has no \"inflow\"");
   }
   analysis.rejectUnknownKeys();
 

@@ -97,8 +97,8 @@ TEST(RegionOrientation, FibersCountWhereTheirCentresAreAndTheCsvHasOneRowPerRegi
 
 // One chart per region (its latest sample), one bar per bin, on one page.
 TEST(OrientationPlot, OneChartPerRegionWithABarPerBin) {
-  RegionSample early{0.1, "A", orientationStats({0.0})}, late{0.2, "A", orientationStats({0.0, 0.1, M_PI / 2})},
-      other{0.2, "B", orientationStats({M_PI / 4})};
+  RegionSample early{0.1, "A", orientationStats({0.0}), 0, {}}, late{0.2, "A", orientationStats({0.0, 0.1, M_PI / 2}), 0, {}},
+      other{0.2, "B", orientationStats({M_PI / 4}), 0, {}};
   const std::string svg = orientationHistogramsSvg({early, other, late}, "test");
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_NE(svg.find(">A</text>"), std::string::npos);

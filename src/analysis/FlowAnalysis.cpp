@@ -1,0 +1,113 @@
+#include "analysis/FlowAnalysis.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fibermps {
+namespace {
+
+bool has(const std::vector<std::string>& fields, const char* name) {
+  return std::find(fields.begin(), fields.end(), name) != fields.end();
+}
+
+bool isModelField(const std::string& f) { return f == "a11" || f == "a12" || f == "orientation_angle"; }
+
+}  // namespace
+
+std::vector<std::string> flowFields(const std::vector<std::string>& fields) {
+  std::vector<std::string> out;
+  for (const std::string& f : fields)
+    if (f == "shear_rate" || f == "vorticity" || f == "relative_speed" || isModelField(f)) out.push_back(f);
+  return out;
+}
+
+FlowAnalysis::FlowAnalysis(const FlowAnalysisSpec& spec, const Kernel& kernel, const Domain& domain)
+    : spec_(spec), kernel_(kernel), domain_(domain) {
+  if (spec.model.enabled) model_ = std::make_unique<OrientationModel>(spec.model);
+}
+
+bool FlowAnalysis::needsGradient() const {
+  return model_ || has(spec_.fields, "shear_rate") || has(spec_.fields, "vorticity");
+}
+
+std::vector<std::string> FlowAnalysis::stages() const {
+  std::vector<std::string> names;
+  if (needsGradient()) names.push_back("velocity gradient");
+  if (model_) names.push_back("orientation model");
+  return names;
+}
+
+void FlowAnalysis::computeGradient(const ParticleSet& particles) {
+  const std::size_t n = particles.size();
+  movable_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) movable_[i] = isMovable(particles.kind[i]);
+  grid_.build(particles.position, domain_, kernel_.re);
+  grid_.findNeighbours(particles.position, domain_, kernel_.re, list_);
+  const Neighbourhood nb{particles.position, list_, kernel_, domain_};
+  plainGradients_ = velocityGradients(nb, particles, movable_, gradient_);
+  gradientFor_ = n;
+}
+
+void FlowAnalysis::afterStep(const ParticleSet& particles, double dt, StageTimers& timers) {
+  if (!needsGradient()) return;
+  {
+    ScopedStageTimer t(timers, "velocity gradient");
+    computeGradient(particles);
+  }
+  if (model_) {
+    ScopedStageTimer t(timers, "orientation model");
+    model_->advance(particles, gradient_, dt);
+  }
+}
+
+std::vector<NamedField> FlowAnalysis::frameFields(const ParticleSet& particles, const FiberSet& fibers) {
+  const std::size_t n = particles.size();
+  // The first frame comes before any step, and particles may have been inserted since the
+  // last gradient: the gradient then is that of the state written.
+  if (needsGradient() && gradientFor_ != n) computeGradient(particles);
+  std::vector<NamedField> out;
+  for (const std::string& name : spec_.fields) {
+    NamedField field{name, std::vector<double>(n, 0.0)};
+    for (std::size_t i = 0; i < n; ++i) {
+      double& v = field.values[i];
+      if (name == "shear_rate") {
+        v = shearRate(gradient_[i]);
+      } else if (name == "vorticity") {
+        v = vorticity(gradient_[i]);
+      } else if (name == "relative_speed") {
+        v = particles.velocity[i].norm() / spec_.injectionSpeed;
+      } else if (isModelField(name)) {
+        // The model on fluid particles (its first C_I), a fiber particle's own fiber, -1 on walls.
+        PlanarTensor t;
+        if (model_->tracks(particles, i)) {
+          t = model_->tensor(particles, i, 0);
+        } else if (particles.kind[i] == ParticleKind::Fiber && particles.fiberId[i] >= 0) {
+          const double a = fibers.fibers[particles.fiberId[i]].angle;
+          t = {std::cos(a) * std::cos(a), std::sin(a) * std::cos(a)};
+        } else {
+          v = -1.0;
+          continue;
+        }
+        v = name == "a11" ? t.a11 : name == "a12" ? t.a12 : t.principalAngleDegrees();
+      }
+    }
+    out.push_back(std::move(field));
+  }
+  return out;
+}
+
+void FlowAnalysis::saveState(StateWriter& out) const {
+  out.tag("flow analysis");
+  out.put<std::uint8_t>(model_ ? 1 : 0);
+  if (model_) model_->saveState(out);
+}
+
+void FlowAnalysis::loadState(StateReader& in) {
+  in.expectTag("flow analysis");
+  const bool model = in.get<std::uint8_t>() != 0;
+  if (model != (model_ != nullptr)) throw StateError("checkpoint: its scene and this one disagree on the orientation model");
+  if (model_) model_->loadState(in);
+  gradientFor_ = 0;
+}
+
+}  // namespace fibermps
