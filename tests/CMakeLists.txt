@@ -36,7 +36,7 @@ fibermps_test(rigid_test LABEL unit
   SOURCES unit/BulletWorld2DTest.cpp unit/FiberCouplerTest.cpp LIBS fibermps_rigid)
 fibermps_test(analysis_test LABEL unit
   SOURCES unit/OrientationStatsTest.cpp unit/JefferyOrbitTest.cpp unit/FillMonitorTest.cpp
-          unit/OrientationDistributionTest.cpp unit/InteractionFitTest.cpp
+          unit/OrientationDistributionTest.cpp unit/OrientationTensorTest.cpp unit/InteractionFitTest.cpp
   LIBS fibermps_analysis)
 fibermps_test(cli_test LABEL unit
   SOURCES unit/CliTest.cpp LIBS fibermps_core)

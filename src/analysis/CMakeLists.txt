@@ -1,2 +1,2 @@
-add_library(fibermps_analysis FlowAnalysis.cpp InteractionFit.cpp OrientationDistribution.cpp OrientationModel.cpp JefferyOrbit.cpp LineProbe.cpp OrientationStats.cpp RegionOrientation.cpp OrientationPlot.cpp FillMonitor.cpp)
+add_library(fibermps_analysis FlowAnalysis.cpp InteractionFit.cpp OrientationDistribution.cpp OrientationTensor.cpp OrientationModel.cpp JefferyOrbit.cpp LineProbe.cpp OrientationStats.cpp RegionOrientation.cpp OrientationPlot.cpp FillMonitor.cpp)
 target_link_libraries(fibermps_analysis PUBLIC fibermps_core fibermps_mps)

@@ -1,17 +1,24 @@
 #include "analysis/OrientationModel.h"
 
+#include "analysis/OrientationTensor.h"
+
 #include <algorithm>
 #include <cmath>
 
 namespace fibermps {
 
 OrientationModel::OrientationModel(const OrientationModelSpec& spec)
-    : spec_(spec), grid_(spec.cells), lambda_(shapeFactor(spec.aspectRatio)),
-      stride_(static_cast<std::size_t>(spec.cells) * spec.interaction.size()), initial_(spec.cells) {
+    : spec_(spec), grid_(spec.cells), lambda_(shapeFactor(spec.aspectRatio)), stride_(0), initial_(spec.cells) {
+  const double angle = spec.angleDeg * 3.14159265358979323846 / 180.0;
   if (spec.initial == "aligned")
-    grid_.aligned(spec.angleDeg * 3.14159265358979323846 / 180.0, initial_.data());
+    grid_.aligned(angle, initial_.data());
   else
     grid_.isotropic(initial_.data());
+  if (usesClosure())  // the tensor of the same start: exactly p p when aligned
+    initial_ = spec.initial == "aligned"
+                   ? std::vector<double>{std::cos(angle) * std::cos(angle), std::sin(angle) * std::cos(angle)}
+                   : std::vector<double>{0.5, 0.0};
+  stride_ = perInteraction() * spec.interaction.size();
 }
 
 void OrientationModel::adopt(const ParticleSet& particles) {
@@ -28,6 +35,7 @@ void OrientationModel::advance(const ParticleSet& particles, const std::vector<M
   adopt(particles);
   const int n = static_cast<int>(particles.size());
   const int cells = grid_.cells();
+  const Closure closure = spec_.closure == "hybrid" ? Closure::Hybrid : Closure::Quadratic;
 #pragma omp parallel
   {
     std::vector<double> scratch(grid_.scratchSize());
@@ -38,16 +46,27 @@ void OrientationModel::advance(const ParticleSet& particles, const std::vector<M
       const JefferyRate rate = jefferyRate(L, lambda_);
       const double shear = shearRate(L);
       double* p = &state_[rowStart(particles.id[i])];
-      for (std::size_t c = 0; c < spec_.interaction.size(); ++c)
-        grid_.advance(p + c * cells, rate, spec_.interaction[c] * shear, dt, scratch.data());
+      for (std::size_t c = 0; c < spec_.interaction.size(); ++c) {
+        const double diffusion = spec_.interaction[c] * shear;
+        if (usesClosure()) {
+          PlanarTensor a{p[2 * c], p[2 * c + 1]};
+          advanceTensor(a, L, lambda_, diffusion, dt, closure);
+          p[2 * c] = a.a11;
+          p[2 * c + 1] = a.a12;
+        } else {
+          grid_.advance(p + c * cells, rate, diffusion, dt, scratch.data());
+        }
+      }
     }
   }
 }
 
 PlanarTensor OrientationModel::tensor(const ParticleSet& particles, std::size_t i, std::size_t c) const {
   const int id = particles.id[i];
-  if (id >= static_cast<int>(rowOf_.size()) || rowOf_[id] < 0) return grid_.tensor(initial_.data());
-  return grid_.tensor(row(id, c));
+  const bool seen = id < static_cast<int>(rowOf_.size()) && rowOf_[id] >= 0;
+  const double* state = seen ? row(id, c) : initial_.data();
+  if (usesClosure()) return {state[0], state[1]};
+  return grid_.tensor(state);
 }
 
 void OrientationModel::saveState(StateWriter& out) const {

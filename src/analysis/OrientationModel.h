@@ -1,9 +1,10 @@
 #pragma once
 // The continuum orientation model riding on the flow: every fluid particle is a
 // Lagrangian tracer that carries one orientation distribution (analysis/
-// OrientationDistribution.h) per interaction coefficient C_I of the scene, all advanced
-// with the particle's velocity gradient, so one run gives a11(C_I) beside the explicit
-// fibers (paper Fig. 11). Particles inserted by the inflow start from the inlet state.
+// OrientationDistribution.h) per interaction coefficient C_I of the scene, or with a
+// closure one orientation tensor, all advanced with the particle's velocity gradient, so
+// one run gives a11(C_I) beside the explicit fibers (paper Fig. 11). Particles inserted
+// by the inflow start from the inlet state.
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct OrientationModelSpec {
   int cells = 120;
   std::string initial = "isotropic";  // isotropic | aligned
   double angleDeg = 0.0;              // aligned
+  // none: the distribution itself; quadratic | hybrid: the tensor equation with that
+  // closure instead (analysis/OrientationTensor.h), two numbers a particle and C_I.
+  std::string closure = "none";
 };
 
 class OrientationModel {
@@ -43,14 +47,16 @@ class OrientationModel {
 
  private:
   void adopt(const ParticleSet& particles);
-  const double* row(int id, std::size_t c) const { return &state_[rowStart(id) + c * grid_.cells()]; }
+  bool usesClosure() const { return spec_.closure != "none"; }
+  std::size_t perInteraction() const { return usesClosure() ? 2 : static_cast<std::size_t>(grid_.cells()); }
+  const double* row(int id, std::size_t c) const { return &state_[rowStart(id) + c * perInteraction()]; }
   std::size_t rowStart(int id) const { return static_cast<std::size_t>(rowOf_[id]) * stride_; }
 
   OrientationModelSpec spec_;
   OrientationGrid grid_;
   double lambda_;
-  std::size_t stride_;          // doubles per particle: cells x C_I values
-  std::vector<double> initial_;  // one distribution
+  std::size_t stride_;          // doubles per particle: cells (2 with a closure) x C_I values
+  std::vector<double> initial_;  // one distribution, or (a11, a12) with a closure
   std::vector<int> rowOf_;      // particle id -> row of state_, -1: none
   std::vector<double> state_;
 };

@@ -369,6 +369,7 @@ Scene readScene(const json& root, SceneErrors& errors) {
         m.choice("initial", scene.fibers.inflow.enabled ? "inlet" : "isotropic", {"isotropic", "aligned", "inlet"});
     spec.angleDeg = m.number("angle_deg", 0.0, Range::closed(-360.0, 360.0));
     spec.initial = initial;
+    spec.closure = m.choice("closure", "none", {"none", "quadratic", "hybrid"});
     if (initial == "inlet") {
       // The inflow fibers' orientation: random is isotropic, the others aligned.
       const InflowFiberSpec& in = scene.fibers.inflow;
