@@ -101,10 +101,10 @@ std::string interactionFitSvg(const std::vector<InteractionFit>& fits, const std
       << "<text x=\"10\" y=\"22\" font-size=\"14\">" << title << "</text>\n"
       << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << W << "\" height=\"" << H
       << "\" fill=\"none\" stroke=\"#888\"/>\n";
-  for (int e = static_cast<int>(std::ceil(xMin)); e <= static_cast<int>(std::floor(xMax)); ++e)
+  for (int e = static_cast<int>(std::floor(xMin)) + 1; e <= static_cast<int>(std::floor(xMax)); ++e)  // 0 sits at xMin
     svg << "<text x=\"" << px(std::pow(10.0, e)) << "\" y=\"" << top + H + 14 << "\" text-anchor=\"middle\">"
         << format("%g", std::pow(10.0, e)) << "</text>\n";
-  svg << "<text x=\"" << left << "\" y=\"" << top + H + 28 << "\" text-anchor=\"middle\">0</text>\n";
+  svg << "<text x=\"" << left << "\" y=\"" << top + H + 14 << "\" text-anchor=\"middle\">0</text>\n";
   for (double a = lo; a <= hi + 1e-9; a += 0.05)
     svg << "<text x=\"" << left - 6 << "\" y=\"" << py(a) + 4 << "\" text-anchor=\"end\">" << format("%.2f", a)
         << "</text>\n";

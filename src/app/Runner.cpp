@@ -95,8 +95,9 @@ std::string describeScene(const LoadedScene& loaded) {
   if (s.orientationModel.enabled) {
     const OrientationModelSpec& m = s.orientationModel;
     out << " Orientation model on the fluid particles (velocity gradient and orientation model stages): r = "
-        << m.aspectRatio << ", " << m.cells << " cells, " << m.initial
-        << (m.initial == "aligned" ? " at " + std::to_string(m.angleDeg) + " deg" : "") << " start, C_I =";
+        << m.aspectRatio << ", " << m.cells << " cells, " << m.initial;
+    if (m.initial == "aligned") out << " at " << m.angleDeg << " deg";
+    out << " start, C_I =";
     for (double c : m.interaction) out << " " << c;
     out << ".";
   }

@@ -76,6 +76,13 @@ TEST(OrientationModel, FollowsTheExactSolutionInTheCouetteShear) {
   EXPECT_GT(samples.back().model[0].a11, 0.7);
   EXPECT_GT(std::abs(samples.back().model[0].a11 - samples.back().model[1].a11), 0.01);  // 0.015
 
+  // The frames carry the fields asked for (the first frame too, before any step).
+  for (const char* frame : {"frame_000000.vtp", "frame_000002.vtp"}) {
+    const std::string text = testing::readFile(dir / "frames" / frame);
+    for (const char* field : {"shear_rate", "vorticity", "a11", "a12", "orientation_angle"})
+      EXPECT_NE(text.find(std::string("Name=\"") + field + "\""), std::string::npos) << frame << " lacks " << field;
+  }
+
   // fit-ci reads the run: the region has no fibers, so it reports that.
   const std::filesystem::path log = dir / "fit.log";
   EXPECT_EQ(testing::runCli("fit-ci " + dir.string(), log), 0) << testing::readFile(log);
