@@ -97,6 +97,20 @@ TEST(Checkpoint, TBifurcationResumedGivesByteIdenticalFrames) {
   EXPECT_TRUE(p.wholeFiles.count("orientation.csv"));
 }
 
+TEST(Checkpoint, OrientationModelResumesExactly) {
+  // The same window with the orientation model (issue 7) and its frame fields: its
+  // distributions and the inflow's new particles must come back from the checkpoint.
+  const Pieces p = runInPieces(
+      testing::sceneFile("t_bifurcation.json"),
+      {"time.end=0.02", "output.every=0.004", "analysis.orientation_at=[0.01,0.02]",
+       R"(analysis.orientation_model={"interaction":[0,0.01],"cells":36})",
+       R"(output.fields=["velocity","shear_rate","a11","orientation_angle"])"},
+      0.006, 2);
+  expectIdentical(p, 12);
+  ASSERT_TRUE(p.wholeFiles.count("orientation.csv"));
+  EXPECT_NE(p.wholeFiles.at("orientation.csv").find("model_a11_ci_0.01"), std::string::npos);
+}
+
 TEST(Checkpoint, FibersInContactResumedGiveByteIdenticalFrames) {
   const std::filesystem::path scene =
       std::filesystem::temp_directory_path() / ("fibermps_dense_pack_" + std::to_string(::getpid()) + ".json");
