@@ -10,14 +10,14 @@ bool has(const std::vector<std::string>& fields, const char* name) {
   return std::find(fields.begin(), fields.end(), name) != fields.end();
 }
 
-bool isModelField(const std::string& f) { return f == "a11" || f == "a12" || f == "orientation_angle"; }
-
 }  // namespace
+
+bool isOrientationModelField(const std::string& f) { return f == "a11" || f == "a12" || f == "orientation_angle"; }
 
 std::vector<std::string> flowFields(const std::vector<std::string>& fields) {
   std::vector<std::string> out;
   for (const std::string& f : fields)
-    if (f == "shear_rate" || f == "vorticity" || f == "relative_speed" || isModelField(f)) out.push_back(f);
+    if (f == "shear_rate" || f == "vorticity" || f == "relative_speed" || isOrientationModelField(f)) out.push_back(f);
   return out;
 }
 
@@ -76,7 +76,7 @@ std::vector<NamedField> FlowAnalysis::frameFields(const ParticleSet& particles, 
         v = vorticity(gradient_[i]);
       } else if (name == "relative_speed") {
         v = particles.velocity[i].norm() / spec_.injectionSpeed;
-      } else if (isModelField(name)) {
+      } else if (isOrientationModelField(name)) {
         // The model on fluid particles (its first C_I), a fiber particle's own fiber, -1 on walls.
         PlanarTensor t;
         if (model_->tracks(particles, i)) {

@@ -58,5 +58,7 @@ class FlowAnalysis {
 
 // The part of a scene's frame fields that FlowAnalysis computes.
 std::vector<std::string> flowFields(const std::vector<std::string>& fields);
+// a11, a12 and orientation_angle: the frame fields that need the orientation model.
+bool isOrientationModelField(const std::string& field);
 
 }  // namespace fibermps

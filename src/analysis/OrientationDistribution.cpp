@@ -6,8 +6,6 @@
 namespace fibermps {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 // The monotonized central slope of van Leer: the central difference, limited to twice
 // either one-sided difference and to zero at an extremum.
 // Without a branch, so the loops over the cells vectorise.
@@ -29,12 +27,12 @@ JefferyRate jefferyRate(const Mat2& L, double lambda) {
 double PlanarTensor::principalAngleDegrees() const {
   // The eigenvector of the larger eigenvalue of [[a11, a12], [a12, a22]] lies at
   // atan2(2 a12, a11 - a22) / 2.
-  double deg = 0.5 * std::atan2(2.0 * a12, a11 - a22()) * 180.0 / kPi;
+  double deg = 0.5 * std::atan2(2.0 * a12, a11 - a22()) * 180.0 / M_PI;
   if (deg < 0.0) deg += 180.0;
   return deg >= 180.0 ? deg - 180.0 : deg;
 }
 
-OrientationGrid::OrientationGrid(int cells) : cells_(cells), width_(kPi / cells) {
+OrientationGrid::OrientationGrid(int cells) : cells_(cells), width_(M_PI / cells) {
   for (int k = 0; k < cells; ++k) {
     const double face = 2.0 * (k + 1) * width_;
     faceCos_.push_back(std::cos(face));
@@ -43,8 +41,8 @@ OrientationGrid::OrientationGrid(int cells) : cells_(cells), width_(kPi / cells)
 }
 
 void OrientationGrid::aligned(double angle, double* p) const {
-  double folded = std::fmod(angle, kPi);
-  if (folded < 0.0) folded += kPi;
+  double folded = std::fmod(angle, M_PI);
+  if (folded < 0.0) folded += M_PI;
   const int cell = std::min(cells_ - 1, static_cast<int>(folded / width_));
   std::fill(p, p + cells_, 0.0);
   p[cell] = 1.0;

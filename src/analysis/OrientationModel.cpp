@@ -9,7 +9,7 @@ namespace fibermps {
 
 OrientationModel::OrientationModel(const OrientationModelSpec& spec)
     : spec_(spec), grid_(spec.cells), lambda_(shapeFactor(spec.aspectRatio)), stride_(0), initial_(spec.cells) {
-  const double angle = spec.angleDeg * 3.14159265358979323846 / 180.0;
+  const double angle = spec.angleDeg * M_PI / 180.0;
   if (spec.initial == "aligned")
     grid_.aligned(angle, initial_.data());
   else

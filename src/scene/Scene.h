@@ -115,7 +115,5 @@ struct Scene {
 // others cost a velocity gradient or the orientation model, so a scene asks for them).
 const std::vector<std::string>& knownOutputFields();
 const std::vector<std::string>& defaultOutputFields();
-// Whether a frame field needs the velocity gradient.
-bool needsVelocityGradient(const std::string& field);
 
 }  // namespace fibermps

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/FlowAnalysis.h"
 #include "core/Kernel.h"
 #include "mps/LinearSolver.h"
 #include "scene/FiberPlacement.h"
@@ -31,11 +32,6 @@ const std::vector<std::string>& knownOutputFields() {
     return all;
   }();
   return fields;
-}
-
-bool needsVelocityGradient(const std::string& field) {
-  return field == "shear_rate" || field == "vorticity" || field == "a11" || field == "a12" ||
-         field == "orientation_angle";
 }
 
 namespace {
@@ -376,13 +372,12 @@ Scene readScene(const json& root, SceneErrors& errors) {
       if (!in.enabled) m.error("initial", "\"inlet\" takes the orientation of fibers.inflow, which the scene has not");
       spec.initial = in.orientation == "random" ? "isotropic" : "aligned";
       const Vec2 d = s.inflow.direction;
-      spec.angleDeg = in.orientation == "fixed" ? in.angleDeg : std::atan2(d.y(), d.x()) * 180.0 / 3.14159265358979323846;
+      spec.angleDeg = in.orientation == "fixed" ? in.angleDeg : std::atan2(d.y(), d.x()) * 180.0 / M_PI;
     }
     m.rejectUnknownKeys();
   }
   for (const std::string& field : scene.output.fields) {
-    const bool model = field == "a11" || field == "a12" || field == "orientation_angle";
-    if (model && !scene.orientationModel.enabled)
+    if (isOrientationModelField(field) && !scene.orientationModel.enabled)
       output.error("fields", "\"" + field + "\" is a field of the orientation model: add analysis.orientation_model");
     if (field == "relative_speed" && !s.inflow.enabled)
       output.error("fields", "\"relative_speed\" is the speed over the injection speed: the scene has no \"inflow\"");

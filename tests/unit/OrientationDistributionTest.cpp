@@ -10,6 +10,7 @@
 #include <numeric>
 #include <random>
 
+#include "analysis/JefferyOrbit.h"
 #include "analysis/OrientationDistribution.h"
 
 namespace fibermps {
@@ -34,10 +35,8 @@ struct Distribution {
   double a11() const { return grid.tensor(p.data()).a11; }
 };
 
-// Eq. 16 for u = rate y: tan phi = tan(theta) / r, theta = theta0 - rate r t / (r^2 + 1).
-double jefferyAngle(double phi0, double r, double rate, double t) {
-  const double theta = std::atan2(r * std::sin(phi0), std::cos(phi0)) - rate * r * t / (r * r + 1.0);
-  double phi = std::atan2(std::sin(theta), r * std::cos(theta));
+// An angle in [0, pi): jefferyAngle is continuous through -90, -180, ...
+double folded(double phi) {
   phi = std::fmod(phi, kPi);
   return phi < 0 ? phi + kPi : phi;
 }
@@ -73,7 +72,7 @@ TEST(OrientationDistribution, WithoutDiffusionThePeakFollowsJeffery) {
     d.run(simpleShear(rate), shapeFactor(r), 0.0, dt, steps);
     t += steps * dt;
     const int peak = static_cast<int>(std::max_element(d.p.begin(), d.p.end()) - d.p.begin());
-    const double peakAngle = (peak + 0.5) * d.grid.width(), exact = jefferyAngle(phi0, r, rate, t);
+    const double peakAngle = (peak + 0.5) * d.grid.width(), exact = folded(jefferyAngle(r, rate, phi0, t));  // Eq. 16
     double& worst = std::abs(exact - kPi / 2) < kPi / 6 ? worstFlip : worstSlow;
     worst = std::max(worst, circularDistance(peakAngle, exact));
   }

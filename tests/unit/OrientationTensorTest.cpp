@@ -7,6 +7,7 @@
 
 #include <cmath>
 
+#include "analysis/JefferyOrbit.h"
 #include "analysis/OrientationTensor.h"
 
 namespace fibermps {
@@ -28,8 +29,7 @@ TEST(OrientationTensor, QuadraticClosureFollowsJefferyFromASingleOrientation) {
   while (t < period) {
     advanceTensor(a, simpleShear(rate), shapeFactor(r), 0.0, dt, Closure::Quadratic);
     t += dt;
-    const double theta = kPi / 2 - rate * r * t / (r * r + 1.0);
-    const double phi = std::atan2(std::sin(theta), r * std::cos(theta));  // Eq. 16
+    const double phi = jefferyAngle(r, rate, kPi / 2, t);  // Eq. 16
     worst = std::max({worst, std::abs(a.a11 - std::cos(phi) * std::cos(phi)),
                       std::abs(a.a12 - std::sin(phi) * std::cos(phi))});
   }
