@@ -7,6 +7,11 @@
 namespace fibermps {
 
 double jefferyAngle(double r, double shearRate, double phi0, double t) {
+  if (std::isinf(r)) {
+    // A line: cot phi = cot phi0 + gamma_dot t, approaching the multiple of pi below phi0.
+    const double floor = M_PI * std::floor(phi0 / M_PI), base = phi0 - floor;
+    return base == 0.0 ? phi0 : floor + std::atan2(1.0, 1.0 / std::tan(base) + shearRate * t);
+  }
   // tan phi = tan(theta) / r with theta = -gamma_dot r t / (r^2 + 1) + atan(r tan phi0);
   // phi and theta pass through the same multiples of pi/2, which fixes the branch.
   const double theta = -shearRate * r * t / (r * r + 1.0) + std::atan2(r * std::sin(phi0), std::cos(phi0));
@@ -20,8 +25,8 @@ double effectiveAspectRatio(double shearRate, double period) {
   return g >= 2.0 ? 0.5 * (g + std::sqrt(g * g - 4.0)) : 0.0;
 }
 
-JefferyTracker::JefferyTracker(double shearRate, const FiberSet& fibers) : shearRate_(shearRate) {
-  for (const Fiber& f : fibers.fibers) counts_.push_back(f.count);
+JefferyTracker::JefferyTracker(double shearRate, const FiberSet& fibers)
+    : shearRate_(shearRate), aspectRatio_(fibers.equivalentAspectRatio), fiberCount_(fibers.size()) {
   sample(0.0, fibers);
 }
 
@@ -54,7 +59,7 @@ std::string JefferyTracker::csv() const {
   std::ostringstream out;
   out.precision(10);
   out << "time";
-  for (std::size_t f = 0; f < counts_.size(); ++f) out << ",angle_deg_" << f;
+  for (std::size_t f = 0; f < fiberCount_; ++f) out << ",angle_deg_" << f;
   out << "\n";
   for (std::size_t s = 0; s < times_.size(); ++s) {
     out << times_[s];
@@ -66,7 +71,7 @@ std::string JefferyTracker::csv() const {
 
 std::string JefferyTracker::svg() const {
   const double width = 720, left = 70, right = 20, bottom = 50;
-  const double top = 40 + 16.0 * static_cast<double>(std::min<std::size_t>(counts_.size(), 8));
+  const double top = 40 + 16.0 * static_cast<double>(std::min<std::size_t>(fiberCount_, 8));
   const double height = top + 330 + bottom;
   const double tEnd = std::max(times_.back(), 1e-12);
   double lo = 90.0, hi = 90.0;
@@ -102,7 +107,12 @@ std::string JefferyTracker::svg() const {
       << height - top - bottom << "\" fill=\"none\" stroke=\"black\"/>\n";
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
   std::ostringstream legend;
-  for (std::size_t f = 0; f < counts_.size(); ++f) {
+  std::ostringstream nominal;
+  if (std::isinf(aspectRatio_))
+    nominal << "infinity";
+  else
+    nominal << aspectRatio_;
+  for (std::size_t f = 0; f < fiberCount_; ++f) {
     const char* colour = colours[f % 4];
     const auto curve = [&](const char* dash, auto angleAt) {
       out << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\"" << dash << " points=\"";
@@ -114,13 +124,13 @@ std::string JefferyTracker::svg() const {
     curve("", [&](std::size_t s) { return angles_[s][f]; });
     const double phi0 = angles_[0][f];
     curve(" stroke-dasharray=\"6 4\"",
-          [&](std::size_t s) { return jefferyAngle(counts_[f], shearRate_, phi0, times_[s]); });
+          [&](std::size_t s) { return jefferyAngle(aspectRatio_, shearRate_, phi0, times_[s]); });
     const double re = effectiveAspectRatio(shearRate_, period(f));
     if (re > 0)
       curve(" stroke-dasharray=\"2 3\"", [&](std::size_t s) { return jefferyAngle(re, shearRate_, phi0, times_[s]); });
     if (f >= 8) continue;  // the curves are all drawn; the legend names the first eight
     legend << "<text x=\"" << left << "\" y=\"" << 40 + 16 * f << "\" fill=\"" << colour << "\">fiber " << f
-           << ": simulated (solid), Eq. 16 with r = " << counts_[f] << " (dashed)";
+           << ": simulated (solid), Eq. 16 with the scene's r_e = " << nominal.str() << " (dashed)";
     if (re > 0) legend << ", Eq. 16 with the fitted r_e = " << re << " (dotted)";
     else legend << "; not yet half a turn, no r_e";
     legend << "</text>\n";

@@ -11,6 +11,7 @@
 namespace fibermps {
 
 // Eq. 16, continuous in time (the angle keeps decreasing through -90, -180, ...): radians.
+// r = infinity is a line: cot phi = cot phi0 + gamma_dot t.
 double jefferyAngle(double aspectRatio, double shearRate, double initialAngle, double time);
 // r_e = (g + sqrt(g^2 - 4)) / 2 with g = gamma_dot T / (2 pi); 0 when g < 2 (no such ellipse).
 double effectiveAspectRatio(double shearRate, double period);
@@ -25,7 +26,8 @@ class JefferyTracker {
   double period(std::size_t f) const;
   // time, then per fiber the angle in degrees (continuous, not folded).
   std::string csv() const;
-  // Angle against time for each fiber, Eq. 16 with the nominal r = N and with r_e.
+  // Angle against time for each fiber, Eq. 16 with the scene's r_e and with the r_e
+  // fitted to the period.
   std::string svg() const;
   std::size_t samples() const { return times_.size(); }
   // The angle history, for checkpoints.
@@ -34,7 +36,8 @@ class JefferyTracker {
 
  private:
   double shearRate_;
-  std::vector<int> counts_;                  // particles per fiber (nominal r)
+  double aspectRatio_;       // the fibers' equivalent aspect ratio in the scene
+  std::size_t fiberCount_;
   std::vector<double> times_;
   std::vector<std::vector<double>> angles_;  // [sample][fiber], rad
 };

@@ -19,11 +19,6 @@ inline double limitedSlope(double left, double right) {
 
 }  // namespace
 
-JefferyRate jefferyRate(const Mat2& L, double lambda) {
-  const Mat2 d = strainRate(L);
-  return {0.5 * vorticity(L), lambda * d(0, 1), -0.5 * lambda * (d(0, 0) - d(1, 1))};
-}
-
 double PlanarTensor::principalAngleDegrees() const {
   // The eigenvector of the larger eigenvalue of [[a11, a12], [a12, a22]] lies at
   // atan2(2 a12, a11 - a22) / 2.

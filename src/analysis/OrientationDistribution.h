@@ -8,18 +8,10 @@
 // central limiter, SSP Runge-Kutta 2, and substeps short enough that no cell goes negative.
 #include <vector>
 
+#include "core/Jeffery.h"
 #include "mps/VelocityGradient.h"
 
 namespace fibermps {
-
-// phidot = a + b cos 2phi + c sin 2phi.
-struct JefferyRate {
-  double a = 0.0, b = 0.0, c = 0.0;
-};
-JefferyRate jefferyRate(const Mat2& velocityGradient, double lambda);
-inline double shapeFactor(double aspectRatio) {
-  return (aspectRatio * aspectRatio - 1.0) / (aspectRatio * aspectRatio + 1.0);
-}
 
 struct PlanarTensor {
   double a11 = 0.5, a12 = 0.0;

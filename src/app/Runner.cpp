@@ -85,8 +85,10 @@ std::string describeScene(const LoadedScene& loaded) {
   if (!fibers.empty())
     out << " Fibers: " << fibers.size() << " of " << s.fibers.particlesPerFiber << " particles ("
         << p.count(ParticleKind::Fiber) << " fiber particles, density " << fibers.density
-        << " kg/m^3), rigid in the implicit viscous solve (hydrodynamic lever " << fibers.lever
-        << " l0), rigid stage in Bullet against " << loaded.geometry.wallSlabs.size()
+        << " kg/m^3), rigid in the implicit viscous solve, Jeffery rotation with r_e = "
+        << (std::isinf(fibers.equivalentAspectRatio) ? std::string("infinite (the rigid fit alone)")
+                                                     : std::to_string(fibers.equivalentAspectRatio))
+        << ", rigid stage in Bullet against " << loaded.geometry.wallSlabs.size()
         << " wall slabs (friction " << fibers.friction << ")"
         << (s.jeffery.enabled ? "; Jeffery tracker writes jeffery.csv and jeffery.svg" : "") << ".";
   if (s.fibers.inflow.enabled)

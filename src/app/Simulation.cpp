@@ -28,7 +28,7 @@ StepOutcome Simulation::step(double dt) {
   StepOutcome outcome = fluid_->step(dt);
   if (!outcome.ok || !rigid_) return outcome;
   ScopedStageTimer t(fluid_->timers(), "rigid");
-  rigid_->apply(particles_, dt);
+  rigid_->apply(particles_, dt, fluid_->fiberFlow());
   for (std::size_t f = 0; f < fibers_.size(); ++f) {
     const Fiber& fiber = fibers_.fibers[f];
     if (!std::isfinite(fiber.centre.x()) || !std::isfinite(fiber.centre.y()) || !std::isfinite(fiber.angle))

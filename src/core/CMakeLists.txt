@@ -1,6 +1,7 @@
 add_library(fibermps_core
   CellGrid.cpp
   HeapPolicy.cpp
+  Jeffery.cpp
   Kernel.cpp
   Parallel.cpp
   ParticleSet.cpp

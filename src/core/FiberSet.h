@@ -24,21 +24,9 @@ struct FiberSet {
   double density = 0.0;   // kg/m^3
   double spacing = 0.0;   // l0, m
   double friction = 0.0;  // Coulomb coefficient in fiber contacts
-  // Hydrodynamic lever, in l0: in the implicit viscous solve a fiber particle meets each
-  // neighbour this far out from its centre, towards the neighbour. A fiber one particle
-  // thick that meets the fluid at its particle centres (0) gets no torque from the shear
-  // when it lies along the flow and locks at a small angle; at the geometric surface (0.5)
-  // it turns 4x too fast there (that solve has no incompressibility). The aligned rotation
-  // rate scales as lever / N^2, Jeffery's as 1 / N^2, so one value serves every aspect
-  // ratio: 0.06, set on the aspect-4 and aspect-10 orbits with the pressure turning no
-  // fiber (mps/PressureCorrection.h): r_e 3.1 and 9.75 then. Since the collision guard
-  // leaves fibers alone (mps/CollisionGuard.h) the same value gives 2.85 and 7.7, the
-  // same at Courant 0.2, 0.6 and 0.9 within 4 %; a weaker torque is not safe from the step:
-  // 0.04 gives 3.9 and 10.3 at Courant 0.2, but aspect 10 comes to 13.8 at 0.6 and locks
-  // aligned at 0.9 (0.05 too), and aspect 20 at Courant 0.9 with 0.06 as well.
-  // See scenes/README.md.
-  static constexpr double kDefaultLever = 0.06;
-  double lever = kDefaultLever;
+  // Jeffery's equivalent aspect ratio r_e of every fiber (core/Jeffery.h): the rigid stage
+  // turns a fiber at lambda(r_e); infinity is the rigid fit of Eq. 11-12 alone.
+  double equivalentAspectRatio = INFINITY;
   // Fluid clearance, in l0: after Bullet has moved the fibers, a fluid particle closer than
   // this to a fiber particle is moved out to it (see mps/FiberClearance.h). 0: off.
   double clearance = 0.5;

@@ -3,6 +3,7 @@ add_library(fibermps_mps
   GraphBisection.cpp
   CollisionGuard.cpp
   ConjugateGradientSolver.cpp
+  FiberAmbientFlow.cpp
   FiberClearance.cpp
   FluidSolver.cpp
   FreeSurface.cpp

@@ -5,9 +5,7 @@
 // Fiber particles take no part: Bullet keeps fibers apart and off the walls, the fiber
 // clearance keeps the fluid out of them (mps/FiberClearance.h). When the guard acted on
 // them, fluid particles sliding past a fiber kicked its particles one by one, and the kicks
-// summed to a torque that slowed its flip more the longer the step: aspect 10 in shear,
-// r_e 8.8, 9.7, 11.5, 13.2 at Courant 0.1, 0.2, 0.6, 0.9; without, 7.7, 7.7, 8.0 at
-// 0.2, 0.6, 0.9 (hydrodynamic lever 0.06).
+// summed to a torque that slowed its flip more the longer the step.
 #include <vector>
 
 #include "core/ParticleSet.h"

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "mps/CollisionGuard.h"
+#include "mps/FiberAmbientFlow.h"
 #include "mps/FiberClearance.h"
 #include "mps/FreeSurface.h"
 #include "mps/Gravity.h"
@@ -46,6 +47,7 @@ std::vector<std::string> FluidSolver::stages() const {
   if (findsFreeSurface_) names.insert(names.begin() + 3, "free surface");
   if (hasGravity()) names.insert(names.begin() + 1, "gravity");
   if (clearsFibers()) names.insert(names.begin() + 1, "fiber clearance");
+  if (fibers_) names.push_back("fiber flow");
   if (wallMotion_.any()) names.push_back("moving walls");
   if (emitter_) names.push_back("inflow");
   return names;
@@ -183,6 +185,10 @@ StepOutcome FluidSolver::step(double dt) {
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);
       stokesPressure_.carryOver(particles_);
     }
+  }
+  if (fibers_ && !fibers_->empty()) {  // at r^{k+1}, before the inflow adds particles the list lacks
+    ScopedStageTimer t(timers_, "fiber flow");
+    fiberAmbientFlow(wide, particles_, *fibers_, fiberFlow_);
   }
   if (wallMotion_.any()) {
     ScopedStageTimer t(timers_, "moving walls");

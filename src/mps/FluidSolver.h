@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/CellGrid.h"
+#include "core/Jeffery.h"
 #include "core/Domain.h"
 #include "core/Kernel.h"
 #include "core/ParticleSet.h"
@@ -62,6 +63,9 @@ class FluidSolver {
   // pressure, piston, moving walls, statistics, stage times), for checkpoints.
   void saveState(StateWriter& out) const;
   void loadState(StateReader& in);
+  // The flow around each fiber at the end of the last step, for the rigid stage's Jeffery
+  // rotation (mps/FiberAmbientFlow.h); empty without fibers.
+  const std::vector<AmbientFlow>& fiberFlow() const { return fiberFlow_; }
   void setFibers(const FiberSet* fibers) {
     fibers_ = fibers;
     implicitViscosity_.setFibers(fibers, settings_.fluid.density, settings_.gravity);
@@ -96,6 +100,7 @@ class FluidSolver {
   std::vector<Vec2> searchPosition_;
   std::vector<Vec2> scratch_;
   std::vector<int> neighbourCount_;
+  std::vector<AmbientFlow> fiberFlow_;
   StageTimers timers_;
   FluidStats stats_;
   long steps_ = 0;

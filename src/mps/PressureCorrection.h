@@ -20,7 +20,7 @@ void pressureAcceleration(const ParticleSet& particles, const Neighbourhood& nb,
 // Replaces each fiber particle's acceleration by its fiber's mean. On a line one particle
 // thick the minimum-pressure gradient is a repulsion from the nearest neighbours, and its
 // torque held an aspect-20 fiber near 0 deg in shear for 0.3 s (Jeffery: it tumbles in
-// 0.25 s); the fiber's turning comes from the viscous solve (FiberSet::lever).
+// 0.25 s); a fiber's turning is Jeffery's in the flow around it (rigid/FiberCoupler.h).
 void averageOverFibers(const ParticleSet& particles, std::vector<Vec2>& acceleration);
 
 // Returns the number of particles whose correction was cut to pressure.maxCorrection.

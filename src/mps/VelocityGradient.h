@@ -14,8 +14,6 @@
 
 namespace fibermps {
 
-using Mat2 = Eigen::Matrix2d;
-
 // Flow quantities of one gradient (2D, incompressible or not).
 inline Mat2 strainRate(const Mat2& L) { return 0.5 * (L + L.transpose()); }
 // sqrt(2 D:D), the shear rate of simple shear.

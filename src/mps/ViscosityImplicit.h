@@ -11,11 +11,9 @@
 //
 // With fibers (setFibers), each fiber is rigid inside the solve: its particles' velocities
 // are v + omega x d of three unknowns per fiber, and the system is the Galerkin restriction
-// P^T A P of the mass-weighted one (still symmetric positive definite; ../DESIGN notes:
-// without it the solve forgets the fiber and it never tumbles). The fiber's rigid motion is
-// compared with a neighbour's velocity at a lever point near the fiber particle (see
-// FiberSet::lever), so the shear of the fluid beside a fiber has an arm to turn it (a line
-// of centres has none). Only the rotations couple x and y: a direct solver factors the one
+// P^T A P of the mass-weighted one (still symmetric positive definite), so the resin
+// feels the fiber as a rigid body. The fiber's own turning is set after the step by
+// Jeffery's equation (rigid/FiberCoupler.h). Only the rotations couple x and y: a direct solver factors the one
 // matrix K of both layers and iterates on the rotations (ViscosityImplicitFibers.cpp); an
 // iterative one gets the whole matrix.
 #include <array>

@@ -1,10 +1,9 @@
 // The implicit viscous predictor with fibers kept rigid inside the solve (see the header).
 // Unknowns: (u_x, u_y) of each movable non-fiber particle and (v_x, v_y, omega) of each
 // fiber. Every neighbour pair (i, j) adds c w beta |a_i - a_j|^2 to the dissipation, where
-// a is the velocity of the pair's end point: the particle velocity for fluid, the fiber's
-// rigid velocity at a lever's length from the fiber particle towards the other particle,
-// the prescribed velocity for a wall. The matrix is the mass term plus the sum of these
-// squares, so it is symmetric positive definite by construction.
+// a is the particle's velocity: its own for fluid, the fiber's rigid velocity at the
+// particle for a fiber particle, the prescribed velocity for a wall. The matrix is the mass
+// term plus the sum of these squares, so it is symmetric positive definite by construction.
 //
 // Only the rotations couple x and y. With the unknowns as [x layer, y layer, rotations]
 // (a layer: the fluid particles' component, then the fibers' translation) the matrix is
@@ -115,27 +114,20 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   const double dt = dt_;
   const double c = dt * mu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
 
-  // Where fiber particle i meets a neighbour at displacement r: a lever of
-  // FiberSet::lever x l0 out from its centre towards the neighbour, so the shear of the
-  // fluid beside a fiber has an arm to turn it (see FiberSet::lever).
-  const double reach = fibers.lever * nb.kernel.l0;
-  const auto lever = [&](int i, const Vec2& r) {
-    const Fiber& f = fibers.fibers[particles.fiberId[i]];
-    return Vec2(fibers.offset(f, particles.id[i] - f.firstId) + (reach / r.norm()) * r);
-  };
   // An end point's velocity, per component: at most one layer unknown (coefficient 1, the
   // same in x and y) plus at most one rotation (coefficient -d_y in x, d_x in y).
   struct EndPoint {
     int layer = -1, rotation = -1;  // -1: none
     Vec2 arm = Vec2::Zero();        // (-d_y, d_x)
   };  // a wall has neither: its velocity is data
-  const auto endPoint = [&](int i, const Vec2& towardsOther) {
+  const auto endPoint = [&](int i) {
     EndPoint e;
     if (particles.kind[i] == ParticleKind::Fluid) {
       e.layer = unknownOf_[i];
     } else if (particles.kind[i] == ParticleKind::Fiber) {
       const int f = particles.fiberId[i];
-      const Vec2 d = lever(i, towardsOther);  // a = v + omega (-d_y, d_x)
+      const Fiber& fiber = fibers.fibers[f];
+      const Vec2 d = fibers.offset(fiber, particles.id[i] - fiber.firstId);  // a = v + omega (-d_y, d_x)
       e.layer = fiberBase + f;
       e.rotation = f;
       e.arm = Vec2(-d.y(), d.x());
@@ -204,7 +196,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
       if (particles.fiberId[i] >= 0 && particles.fiberId[i] == particles.fiberId[j]) return;  // rigid
       const double weight = c * w * (wall ? noSlipFactor(particles, j, r, nb.kernel.l0) : 1.0);
       if (weight == 0.0) return;
-      const EndPoint a = endPoint(i, r);
+      const EndPoint a = endPoint(i);
       if (wall) {
         addPair(a, nullptr, weight, out);
         const Vec2 right = weight * particles.velocity[j];  // times a's coefficients
@@ -219,7 +211,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
         }
         return;
       }
-      const EndPoint e = endPoint(j, Vec2(-r));
+      const EndPoint e = endPoint(j);
       addPair(a, &e, weight, out);
     });
   });
@@ -248,7 +240,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   // A rotation counts as settled when it changes the velocity at the fiber's ends by less
   // than a part in kRotationTolerance of the fastest velocity in the solve.
   halfLength_.resize(fiberCount);
-  for (int f = 0; f < fiberCount; ++f) halfLength_[f] = 0.5 * fibers.length(fibers.fibers[f]) + reach;
+  for (int f = 0; f < fiberCount; ++f) halfLength_[f] = 0.5 * fibers.length(fibers.fibers[f]);
 }
 
 ImplicitViscosityReport ImplicitViscosity::solveWithFibers(ParticleSet& particles, const std::vector<Vec2>* extra) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "core/Jeffery.h"
 #include "rigid/BulletWorld2D.h"
 
 namespace fibermps {
@@ -12,7 +13,7 @@ constexpr int kSubsteps = 8;
 }
 
 FiberCoupler::FiberCoupler(FiberSet& fibers, const std::vector<WallSlab>& walls, const Domain& domain)
-    : fibers_(fibers), domain_(domain), walls_(walls) {
+    : fibers_(fibers), domain_(domain), walls_(walls), lambda_(shapeFactor(fibers.equivalentAspectRatio)) {
   for (int a = 0; a < 2; ++a) imagesPerFiber_ += domain.periodic[a] ? 1 : 0;
   buildWorld();
 }
@@ -73,7 +74,7 @@ void FiberCoupler::placeImages() {
   }
 }
 
-void FiberCoupler::apply(ParticleSet& particles, double dt) {
+void FiberCoupler::apply(ParticleSet& particles, double dt, const std::vector<AmbientFlow>& flow) {
   // Fibers inserted during this step (the inflow) have no provisional displacement yet:
   // they keep their pose and join from the next step.
   const std::size_t count = world_->bodyCount();
@@ -93,7 +94,10 @@ void FiberCoupler::apply(ParticleSet& particles, double dt) {
     const Fiber& fiber = fibers_.fibers[f];
     const double mass = fibers_.mass(fiber), inertia = fibers_.inertia(fiber);
     const Vec2 velocity = displacementSum_[f] / (fiber.count * dt);
-    const double angularVelocity = turnSum_[f] * fibers_.particleMass() / (inertia * dt);
+    double angularVelocity = turnSum_[f] * fibers_.particleMass() / (inertia * dt);
+    // The rotation: Jeffery's equation in the flow around the fiber; Eq. 12 on the fiber's
+    // own particles where no flow could be fitted.
+    if (f < flow.size() && flow[f].fitted) angularVelocity = jefferyRate(flow[f].gradient, lambda_).at(fiber.angle);
     // The force m (v' - v) / dt and torque I (omega' - omega) / dt, given as their impulse
     // over the step so that every Bullet substep starts from the target velocity.
     world_->applyImpulse(static_cast<int>(f), mass * (velocity - fiber.velocity),

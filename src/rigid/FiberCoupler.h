@@ -1,7 +1,9 @@
 #pragma once
-// The rigid stage of a step (paper Eq. 11-15, DESIGN.md "Rigid fibers and Bullet"): after
-// the fluid correction each fiber's particles have provisional positions. Their mean
-// displacement and their angular-momentum rotation give the target v' and omega'; these
+// The rigid stage of a step (paper Eq. 11-15): after the fluid correction each fiber's
+// particles have provisional positions. Their mean displacement gives the target v'
+// (Eq. 11); the target omega' is Jeffery's rotation in the flow around the fiber
+// (core/Jeffery.h, mps/FiberAmbientFlow.h) for the fibers' r_e, or Eq. 12 on the
+// particles' own displacements where no flow could be fitted. These
 // become a force m (v' - v) / dt and a torque I (omega' - omega) / dt on the fiber's
 // Bullet body; Bullet steps once with the same dt and resolves fiber-fiber and fiber-wall
 // contact; the new pose is written back to the particles, and the body's velocity at each
@@ -11,6 +13,7 @@
 
 #include "core/Domain.h"
 #include "core/FiberSet.h"
+#include "core/Jeffery.h"
 #include "core/ParticleSet.h"
 #include "core/StateStream.h"
 
@@ -30,7 +33,9 @@ class FiberCoupler {
 
   // Provisional fiber particle positions in, rigid ones out (particles of other kinds are
   // not touched). Updates the FiberSet.
-  void apply(ParticleSet& particles, double dt);
+  // flow: the flow around each fiber (mps/FiberAmbientFlow.h), which sets its rotation by
+  // Jeffery's equation; a fiber without one turns by Eq. 12 on its own particles.
+  void apply(ParticleSet& particles, double dt, const std::vector<AmbientFlow>& flow = {});
   const RigidStats& stats() const { return stats_; }
 
   // Checkpoints. Bullet keeps contact caches and pair orders that it cannot export, so a
@@ -52,6 +57,7 @@ class FiberCoupler {
   FiberSet& fibers_;
   Domain domain_;
   std::vector<WallSlab> walls_;
+  double lambda_ = 1.0;  // Jeffery's, of every fiber
   int imagesPerFiber_ = 0;  // one per periodic axis
   std::unique_ptr<BulletWorld2D> world_;
   std::vector<Vec2> displacementSum_;

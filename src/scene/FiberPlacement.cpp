@@ -150,7 +150,7 @@ FiberSet placeFibers(const Scene& scene, BuiltGeometry& geometry, SceneErrors& e
   fibers.density = scene.fibers.density;
   fibers.spacing = scene.spacing;
   fibers.friction = scene.fibers.friction;
-  fibers.lever = scene.fibers.lever;
+  fibers.equivalentAspectRatio = scene.fibers.equivalentAspectRatio;
   fibers.clearance = scene.fibers.clearance;
   if (!scene.fibers.present) return fibers;
   Placer placer(scene, geometry, fibers);

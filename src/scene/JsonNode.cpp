@@ -146,6 +146,28 @@ double JsonNode::number(const std::string& key, std::optional<double> fallback, 
   return v->get<double>();
 }
 
+double JsonNode::numberOrInfinite(const std::string& key, double fallback, const Range& range) {
+  const json* v = find(key);
+  const auto resolve = [&](double value) {
+    if (std::isinf(value))
+      (*resolved_)[key] = "infinite";
+    else
+      (*resolved_)[key] = value;
+    return value;
+  };
+  if (!v || v->is_null()) return resolve(fallback);
+  if (v->is_string() && v->get<std::string>() == "infinite") return resolve(INFINITY);
+  if (!v->is_number() || !range.contains(v->get<double>())) {
+    error(key, "found " + describeJson(*v) + ", expected " + range.describe() + " or \"infinite\"");
+    return fallback;
+  }
+  return resolve(v->get<double>());
+}
+
+void JsonNode::retired(const std::string& key, const std::string& instead) {
+  if (find(key)) error(key, "is no longer a scene key; " + instead);
+}
+
 long JsonNode::integer(const std::string& key, long fallback, long lo, long hi) {
   const json* v = find(key);
   if (!v || v->is_null()) {

@@ -40,6 +40,9 @@ class JsonNode {
   std::optional<JsonNode> optionalObject(const std::string& key);
   std::vector<JsonNode> objects(const std::string& key, bool required);
   double number(const std::string& key, std::optional<double> fallback, const Range& range);
+  // A number in range or the string "infinite" (returned as INFINITY, written back as
+  // "infinite"); fallback may be INFINITY.
+  double numberOrInfinite(const std::string& key, double fallback, const Range& range);
   long integer(const std::string& key, long fallback, long lo, long hi);
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
@@ -56,6 +59,8 @@ class JsonNode {
   // Reads a value that may be null (stays null in the resolved scene): [lo, hi] or nothing.
   std::optional<Vec2> optionalPair(const std::string& key);
 
+  // A key that the scene format no longer has: an error naming what took its place.
+  void retired(const std::string& key, const std::string& instead);
   // Reports every key of this object that no read asked for.
   void rejectUnknownKeys() const;
 

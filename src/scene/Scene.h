@@ -1,5 +1,6 @@
 #pragma once
 // A validated scene: every value typed and checked, defaults filled in.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -70,7 +71,9 @@ struct FiberSpec {
   double density = 2540.0;
   int particlesPerFiber = 4;
   double friction = 0.0;
-  double lever = FiberSet::kDefaultLever;
+  double aspectRatio = 4.0;  // the real fiber's length / diameter (the loader's default: particlesPerFiber)
+  // Jeffery's r_e, infinity allowed (the loader's default: a cylinder's of aspectRatio).
+  double equivalentAspectRatio = INFINITY;
   double clearance = 0.5;
   std::vector<ExplicitFiberSpec> explicitFibers;
   std::vector<FiberGenerateSpec> generate;

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/FlowAnalysis.h"
+#include "core/Jeffery.h"
 #include "core/Kernel.h"
 #include "mps/LinearSolver.h"
 #include "scene/FiberPlacement.h"
@@ -159,7 +160,11 @@ void readFibers(JsonNode& top, FiberSpec& spec) {
   spec.density = fibers.number("density", 2540.0, Range::positive());
   spec.particlesPerFiber = static_cast<int>(fibers.integer("particles_per_fiber", 4, 2, 400));
   spec.friction = fibers.number("friction", 0.0, Range::nonNegative());
-  spec.lever = fibers.number("hydrodynamic_lever", FiberSet::kDefaultLever, Range::closed(0.0, 1.0));
+  spec.aspectRatio = fibers.number("aspect_ratio", spec.particlesPerFiber, Range{1.0, 1e300, false, false});
+  spec.equivalentAspectRatio = fibers.numberOrInfinite("equivalent_aspect_ratio",
+                                                       cylinderEquivalentAspectRatio(spec.aspectRatio),
+                                                       Range{1.0, 1e300, false, false});
+  fibers.retired("hydrodynamic_lever", "fibers turn by Jeffery's equation with \"equivalent_aspect_ratio\"");
   spec.clearance = fibers.number("fluid_clearance", 0.5, Range::closed(0.0, 0.8));
   for (JsonNode& f : fibers.objects("explicit", false)) {
     ExplicitFiberSpec fiber;
@@ -355,9 +360,10 @@ Scene readScene(const json& root, SceneErrors& errors) {
     JsonNode& m = *section;
     OrientationModelSpec& spec = scene.orientationModel;
     spec.enabled = true;
-    const std::optional<double> fiberAspect =
-        scene.fibers.present ? std::optional<double>(scene.fibers.particlesPerFiber) : std::nullopt;
-    spec.aspectRatio = m.number("aspect_ratio", fiberAspect, Range{1.0, 1e6, false, false});
+    // Jeffery's r_e of the model: the fibers' own by default.
+    spec.aspectRatio = scene.fibers.present
+                           ? m.numberOrInfinite("aspect_ratio", scene.fibers.equivalentAspectRatio, Range{1.0, 1e300, false, false})
+                           : m.number("aspect_ratio", std::nullopt, Range{1.0, 1e300, false, false});
     spec.interaction = m.numbers("interaction", {0.0}, Range::closed(0.0, 1.0));
     if (spec.interaction.empty()) m.error("interaction", "expected at least one C_I, e.g. [0, 0.002, 0.01]");
     spec.cells = static_cast<int>(m.integer("cells", 120, 12, 1440));

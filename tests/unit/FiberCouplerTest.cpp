@@ -104,6 +104,41 @@ TEST(FiberCoupler, PureRotationTurnsTheFiberAtTheFluidsAngularVelocity) {
   EXPECT_NEAR((rig.fibers.fibers[0].centre - c).norm(), 0.0, 1e-15);
 }
 
+// With the flow around it given, a fiber turns by Jeffery's equation for its r_e, whatever
+// its own particles did; the translation still comes from them (Eq. 11).
+TEST(FiberCoupler, TurnsByJefferysEquationInTheFlowAroundIt) {
+  Mat2 shear;
+  shear << 0.0, 500.0, 0.0, 0.0;
+  for (double re : {4.0, 10.0, double(INFINITY)}) {
+    Rig rig;
+    rig.fibers.equivalentAspectRatio = re;
+    rig.add(4, Vec2::Zero(), 30.0);
+    FiberCoupler coupler(rig.fibers, {}, rig.domain);
+    const double dt = 1e-6;
+    const Vec2 shift(0.2, -0.1);
+    for (std::size_t i = 0; i < rig.particles.size(); ++i) rig.particles.position[i] += dt * shift;
+    const double angle = rig.fibers.fibers[0].angle;
+    coupler.apply(rig.particles, dt, {AmbientFlow{shear, true}});
+    const double expected = jefferyRate(shear, shapeFactor(re)).at(angle);
+    EXPECT_NEAR(rig.fibers.fibers[0].angularVelocity, expected, 1e-9 * 500) << "r_e " << re;
+    EXPECT_NEAR((rig.fibers.fibers[0].velocity - shift).norm(), 0.0, 1e-9) << "r_e " << re;
+  }
+  // r_e 4 turns slower than a line at 30 degrees: -500/17 (16 sin^2 + cos^2) against -500 sin^2.
+  EXPECT_NEAR(jefferyRate(shear, shapeFactor(4.0)).at(M_PI / 6), -500.0 / 17 * (16 * 0.25 + 0.75), 1e-9);
+}
+
+// A rigidly rotating flow turns a fiber of any r_e at the fluid's rate.
+TEST(FiberCoupler, RigidRotationOfTheFlowAroundItTurnsItRigidly) {
+  Mat2 rotation;
+  rotation << 0.0, 250.0, -250.0, 0.0;
+  Rig rig;
+  rig.fibers.equivalentAspectRatio = 4.0;
+  rig.add(4, Vec2::Zero(), 70.0);
+  FiberCoupler coupler(rig.fibers, {}, rig.domain);
+  coupler.apply(rig.particles, 1e-6, {AmbientFlow{rotation, true}});
+  EXPECT_NEAR(rig.fibers.fibers[0].angularVelocity, -250.0, 1e-9 * 250);
+}
+
 void collide(Rig& rig, int steps, double dt, double& closest) {
   FiberCoupler coupler(rig.fibers, {}, rig.domain);
   const Vec2 p0 = momentum(rig.fibers);

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/Jeffery.h"
 #include "core/Segment.h"
 #include "scene/FiberPlacement.h"
 #include "scene/SceneLoader.h"
@@ -149,6 +150,48 @@ TEST(FiberPlacement, WallSlabsReachPastTheirEndsOnlyWhereThatStaysInTheWall) {
   EXPECT_DOUBLE_EQ(slabs[3].reachA, t);
   EXPECT_GT(slabs[0].normal.x(), 0.0);  // the branch's fluid is at x > 15 mm
   EXPECT_GT(slabs[1].normal.y(), 0.0);  // the inlet's fluid is above y = -2.5 mm
+}
+
+}  // namespace fibermps
+
+namespace fibermps {
+
+// The rotation model's keys: r_e defaults to a cylinder's of fibers.aspect_ratio (itself
+// particles_per_fiber by default), takes a number >= 1 or "infinite", and the retired
+// lever key is refused with a pointer to its replacement.
+TEST(FiberPlacement, EquivalentAspectRatioKeys) {
+  const auto load = [](const nlohmann::json& extra) {
+    nlohmann::json j = box();
+    j["fibers"] = {{"particles_per_fiber", 4}, {"explicit", {{{"center", {2.625e-3, 1.5e-3}}, {"angle_deg", 90}}}}};
+    j["fibers"].update(extra);
+    return loadSceneText(j.dump());
+  };
+  const LoadedScene plain = load(nlohmann::json::object());
+  ASSERT_TRUE(plain.ok()) << errors(plain);
+  EXPECT_NEAR(plain.geometry.fibers.equivalentAspectRatio, cylinderEquivalentAspectRatio(4.0), 1e-12);
+  const LoadedScene real = load({{"aspect_ratio", 50}});
+  ASSERT_TRUE(real.ok()) << errors(real);
+  EXPECT_NEAR(real.geometry.fibers.equivalentAspectRatio, cylinderEquivalentAspectRatio(50.0), 1e-12);
+  EXPECT_EQ(real.geometry.particles.count(ParticleKind::Fiber), 4u);  // still 4 particles long
+  const LoadedScene set = load({{"equivalent_aspect_ratio", 10}});
+  ASSERT_TRUE(set.ok()) << errors(set);
+  EXPECT_DOUBLE_EQ(set.geometry.fibers.equivalentAspectRatio, 10.0);
+  const LoadedScene line = load({{"equivalent_aspect_ratio", "infinite"}});
+  ASSERT_TRUE(line.ok()) << errors(line);
+  EXPECT_TRUE(std::isinf(line.geometry.fibers.equivalentAspectRatio));
+  EXPECT_NE(line.scene.resolvedJson.find("\"equivalent_aspect_ratio\": \"infinite\""), std::string::npos);
+  EXPECT_TRUE(loadSceneText(line.scene.resolvedJson).ok());  // the resolved scene reads back
+
+  const std::string low = errors(load({{"equivalent_aspect_ratio", 0.5}}));
+  EXPECT_NE(low.find("fibers.equivalent_aspect_ratio: found 0.5, expected a number >= 1 or \"infinite\""),
+            std::string::npos) << low;
+  const std::string word = errors(load({{"equivalent_aspect_ratio", "huge"}}));
+  EXPECT_NE(word.find("fibers.equivalent_aspect_ratio: found \"huge\""), std::string::npos) << word;
+  const std::string lever = errors(load({{"hydrodynamic_lever", 0.06}}));
+  EXPECT_NE(lever.find("fibers.hydrodynamic_lever: is no longer a scene key; fibers turn by Jeffery's equation with "
+                       "\"equivalent_aspect_ratio\""),
+            std::string::npos) << lever;
+  EXPECT_EQ(std::count(lever.begin(), lever.end(), '\n'), 1) << lever;
 }
 
 }  // namespace fibermps

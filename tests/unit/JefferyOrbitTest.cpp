@@ -41,3 +41,23 @@ TEST(JefferyTracker, NoPeriodBeforeHalfATurn) {
 }
 
 }  // namespace fibermps
+
+namespace fibermps {
+
+// r = infinity: cot phi = cot phi0 + gamma_dot t, the limit of Eq. 16 for large r, and it
+// never passes the aligned state below phi0.
+TEST(JefferyAngle, InfiniteAspectRatioIsALine) {
+  const double shear = 500.0;
+  for (double phi0 : {M_PI / 2, 0.3, 2.5, -1.0})
+    for (double t : {0.0, 0.004, 0.05, 1.0}) {
+      const double line = jefferyAngle(INFINITY, shear, phi0, t);
+      const double base = phi0 - M_PI * std::floor(phi0 / M_PI);
+      EXPECT_NEAR(1.0 / std::tan(line), 1.0 / std::tan(base) + shear * t, 1e-9 * (1 + shear * t)) << phi0 << " " << t;
+      EXPECT_LE(line, phi0 + 1e-15);
+      EXPECT_GT(line, phi0 - base);
+      EXPECT_NEAR(line, jefferyAngle(1e5, shear, phi0, t), 1e-4) << phi0 << " " << t;
+    }
+  EXPECT_DOUBLE_EQ(jefferyAngle(INFINITY, shear, 0.0, 0.3), 0.0);  // aligned stays aligned
+}
+
+}  // namespace fibermps

@@ -18,8 +18,8 @@ namespace {
 constexpr double kL0 = 1e-3;
 
 // Resin in Couette shear (100 1/s, with noise) in a box of walls (3 layers) that move with
-// it, and four fibers: along x, along y, at 45 deg, and one lying l0 above the first
-// (fiber-fiber pairs), the first 1.5 l0 above the bottom wall.
+// it, and four fibers: at 27 deg, along y, at 45 deg, and one parallel to the first 4 l0
+// above it. (A fiber along x would hardly turn: a rigid line in shear along it does not.)
 struct ShearedFibers {
   ParticleSet particles;
   FiberSet fibers;
@@ -30,7 +30,7 @@ struct ShearedFibers {
     fibers.density = 2540;
     fibers.spacing = kL0;
     const struct { Vec2 centre; double angle; } placed[] = {
-        {{6.5e-3, 1.5e-3}, 0.0}, {{14.5e-3, 7e-3}, 0.5 * M_PI}, {{8e-3, 9e-3}, 0.25 * M_PI}, {{6.5e-3, 2.5e-3}, 0.0}};
+        {{6.5e-3, 1.5e-3}, 0.15 * M_PI}, {{14.5e-3, 7e-3}, 0.5 * M_PI}, {{8e-3, 9e-3}, 0.25 * M_PI}, {{6.5e-3, 2.5e-3}, 0.15 * M_PI}};
     std::mt19937 rng(5);
     std::uniform_real_distribution<double> noise(-0.02, 0.02);
     const auto flow = [&](const Vec2& p) { return Vec2(100.0 * p.y() + noise(rng), noise(rng)); };

@@ -1,6 +1,8 @@
-// One rigid fiber in simple shear (paper 4.1, Fig. 9-10): its angle against Jeffery's
-// orbit, Eq. 16, written here again from the formula (tan phi = tan(theta) / r) so that the
-// check does not lean on the tracker's own copy.
+// One rigid fiber in shear at 500 1/s (paper 4.1, Fig. 9-10) against Jeffery's equation for
+// the r_e the scene sets: the orbit's period, its angle over the first quarter period, the
+// line (r_e infinite) that never flips, and the period's independence of the time step.
+// Eq. 16 is written here again from the formula so that the check does not lean on the
+// tracker's own copy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -18,45 +20,47 @@ using testing::sceneFile;
 
 constexpr double kShear = 500.0;
 
-// Eq. 16 as the paper prints it, for 0 < phi <= 90 degrees (the first quarter period).
+// Eq. 16 as the paper prints it, from phi0 = 90 degrees, for 0 < phi <= 90 degrees.
 double jefferyDegrees(double r, double t) {
-  const double theta = -kShear * r * t / (r * r + 1) + M_PI / 2;  // phi0 = 90 degrees
+  const double theta = -kShear * r * t / (r * r + 1) + M_PI / 2;
   return std::atan(std::tan(theta) / r) * 180 / M_PI;
 }
+double periodOf(double r) { return 2 * M_PI * (r + 1 / r) / kShear; }
 
 struct Orbit {
-  double rmsFirstQuarter = 0.0;  // degrees, against Eq. 16 with r = N
-  double lowest = 90.0;          // degrees (continuous angle)
-  double effectiveRatio = 0.0;   // from the period
-  long steps = 0;
+  std::vector<double> time, angle;  // degrees, continuous
+  std::vector<double> flips;        // times it passes 90 - 180 k degrees, k = 1, 2, ...
+  double period() const {           // from the first to the last flip (two flips are T/2 apart)
+    return flips.size() < 2 ? 0.0 : 2 * (flips.back() - flips.front()) / static_cast<double>(flips.size() - 1);
+  }
 };
 
-Orbit runOrbit(const std::string& scene, int n, const std::vector<std::string>& overrides = {}) {
+Orbit runOrbit(const std::string& scene, const std::vector<std::string>& overrides) {
   std::filesystem::path dir;
   const RunSummary s = runSceneFile(sceneFile(scene), overrides, dir);
   EXPECT_EQ(s.status, "ok") << s.message;
-  Orbit o;
-  o.steps = s.steps;
   const testing::Csv csv = readCsv(dir / "jeffery.csv");
-  const auto t = csv.column("time"), phi = csv.column("angle_deg_0");
+  Orbit o;
+  o.time = csv.column("time");
+  o.angle = csv.column("angle_deg_0");
+  for (std::size_t k = 1; k < o.time.size(); ++k) {
+    const double target = 90.0 - 180.0 * static_cast<double>(o.flips.size() + 1);
+    if (o.angle[k - 1] > target && o.angle[k] <= target)
+      o.flips.push_back(o.time[k - 1] + (o.time[k] - o.time[k - 1]) * (o.angle[k - 1] - target) /
+                                            (o.angle[k - 1] - o.angle[k]));
+  }
+  std::filesystem::remove_all(dir);
+  std::printf("%s %s: %zu flips, period %.5f s, %ld steps, %.1f s\n", scene.c_str(),
+              overrides.empty() ? "" : overrides.back().c_str(), o.flips.size(), o.period(), s.steps, s.wallSeconds);
+  return o;
+}
+
+double quarterRms(const Orbit& o, double r) {
   double sum = 0.0;
   long count = 0;
-  bool firstQuarter = true;
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    o.lowest = std::min(o.lowest, phi[k]);
-    if (phi[k] < 0) firstQuarter = false;
-    // Eq. 16 reaches 0 at a quarter of the nominal period; stop there too.
-    if (!firstQuarter || t[k] > 0.25 * 2 * M_PI * (n + 1.0 / n) / kShear) continue;
-    sum += std::pow(phi[k] - jefferyDegrees(n, t[k]), 2);
-    ++count;
-  }
-  o.rmsFirstQuarter = std::sqrt(sum / std::max(count, 1L));
-  EXPECT_FALSE(s.jefferyAspectRatios.empty());
-  if (!s.jefferyAspectRatios.empty()) o.effectiveRatio = s.jefferyAspectRatios[0];
-  std::printf("jeffery r = %d: RMS %.2f deg over the first quarter, lowest angle %.1f deg, r_e %.2f, %ld steps, %.1f s\n",
-              n, o.rmsFirstQuarter, o.lowest, o.effectiveRatio, s.steps, s.wallSeconds);
-  std::filesystem::remove_all(dir);
-  return o;
+  for (std::size_t k = 0; k < o.time.size() && o.time[k] <= 0.25 * periodOf(r) && o.angle[k] >= 0; ++k, ++count)
+    sum += std::pow(o.angle[k] - jefferyDegrees(r, o.time[k]), 2);
+  return std::sqrt(sum / std::max(count, 1L));
 }
 
 }  // namespace
@@ -65,33 +69,74 @@ TEST(Jeffery, EquationSixteenHelperMatchesTheTracker) {
   for (double t : {0.0, 0.003, 0.01, 0.013})
     EXPECT_NEAR(jefferyAngle(4, kShear, M_PI / 2, t) * 180 / M_PI, jefferyDegrees(4, t), 1e-9);
   // Period of 2 pi (r + 1/r) / gamma_dot back to r.
-  EXPECT_NEAR(effectiveAspectRatio(kShear, 2 * M_PI * (10 + 0.1) / kShear), 10.0, 1e-9);
+  EXPECT_NEAR(effectiveAspectRatio(kShear, periodOf(10)), 10.0, 1e-9);
 }
 
-// Aspect ratios 4 and 10 (20 and 40 are in the benchmark: 1 h and 9 h).
-class JefferyOrbit : public ::testing::TestWithParam<int> {};
-
-TEST_P(JefferyOrbit, FollowsEquation16AndTumbles) {
-  const int n = GetParam();
-  const Orbit o = runOrbit("jeffery_ar" + std::to_string(n) + ".json", n);
-  EXPECT_LT(o.rmsFirstQuarter, 5.0);
-  EXPECT_LE(o.lowest, -45.0) << "the fiber must flip through 0 and go on to 135 degrees";
-  EXPECT_GE(o.effectiveRatio, 0.5 * n);
-  EXPECT_LE(o.effectiveRatio, 2.0 * n);
+// The paper's model (r_e infinite): a line from 90 degrees follows
+// cot phi = cot phi0 + gamma_dot t towards 0 and never flips.
+TEST(Jeffery, InfiniteAspectRatioTurnsLikeALineAndNeverFlips) {
+  const Orbit o = runOrbit("jeffery_ar4.json", {"time.end=0.05", "fibers.equivalent_aspect_ratio=\"infinite\""});
+  double worst = 0.0;
+  for (std::size_t k = 0; k < o.time.size(); ++k)
+    worst = std::max(worst, std::abs(o.angle[k] - std::atan2(1.0, kShear * o.time[k]) * 180 / M_PI));
+  std::printf("line: largest error %.2f deg up to 0.05 s\n", worst);
+  EXPECT_LT(worst, 1.5);  // measured 1.34 deg
+  EXPECT_GT(*std::min_element(o.angle.begin(), o.angle.end()), 0.0);
+  EXPECT_TRUE(o.flips.empty());
 }
 
-INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit, ::testing::Values(4, 10));
+// One whole period (two flips) for r_e = 4 and 10 with 4 particles, and r_e = 10 with 10:
+// r_e from the period within 10 % of the scene's (a fiber turning like the lever model did,
+// r_e 0.57 N, or like a line, never, fails), and the first quarter period on Eq. 16 within
+// 2 deg RMS.
+struct OrbitCase {
+  std::string scene;
+  double re;
+  double end;
+};
+class JefferyOrbit : public ::testing::TestWithParam<OrbitCase> {};
+
+TEST_P(JefferyOrbit, PeriodAndFirstQuarterFollowJeffery) {
+  const OrbitCase c = GetParam();
+  const Orbit o = runOrbit(c.scene, {"time.end=" + std::to_string(c.end),
+                                     "fibers.equivalent_aspect_ratio=" + std::to_string(c.re)});
+  ASSERT_GE(o.flips.size(), 2u) << "a whole period needs two flips";
+  const double fitted = effectiveAspectRatio(kShear, o.period()), rms = quarterRms(o, c.re);
+  std::printf("r_e %.0f: period %.5f s against %.5f (%+.1f %%), r_e from it %.2f, first-quarter RMS %.2f deg\n", c.re,
+              o.period(), periodOf(c.re), 100 * (o.period() / periodOf(c.re) - 1), fitted, rms);
+  EXPECT_NEAR(fitted / c.re, 1.0, 0.10);
+  EXPECT_LT(rms, 2.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit,
+                         ::testing::Values(OrbitCase{"jeffery_ar4.json", 4, 0.06}, OrbitCase{"jeffery_ar4.json", 10, 0.135},
+                                           OrbitCase{"jeffery_ar10.json", 10, 0.135}));
+
+// The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 6 %.
+TEST(Jeffery, PeriodDoesNotDependOnTheTimeStep) {
+  double fitted[2];
+  const char* courant[2] = {"time.courant=0.2", "time.courant=0.6"};
+  for (int k = 0; k < 2; ++k) {
+    const Orbit o = runOrbit("jeffery_ar4.json", {"time.end=0.06", courant[k]});
+    ASSERT_GE(o.flips.size(), 2u);
+    fitted[k] = effectiveAspectRatio(kShear, o.period());
+  }
+  std::printf("r_e %.2f at Courant 0.2, %.2f at 0.6\n", fitted[0], fitted[1]);
+  EXPECT_NEAR(fitted[1] / fitted[0], 1.0, 0.06);
+}
 
 // A scene without fibers never builds the rigid stage; one with fibers lists it.
 TEST(Jeffery, OnlyScenesWithFibersHaveTheRigidStage) {
   std::filesystem::path dir;
   const RunSummary plain = runSceneFile(sceneFile("couette.json"), {"time.end=1e-4"}, dir);
   EXPECT_EQ(std::count(plain.stages.begin(), plain.stages.end(), "rigid"), 0);
+  EXPECT_EQ(std::count(plain.stages.begin(), plain.stages.end(), "fiber flow"), 0);
   EXPECT_EQ(plain.fibers, 0u);
   EXPECT_FALSE(std::filesystem::exists(dir / "fibers.pvd"));
   std::filesystem::remove_all(dir);
   const RunSummary fiber = runSceneFile(sceneFile("jeffery_ar4.json"), {"time.end=1e-3"}, dir);
   EXPECT_EQ(std::count(fiber.stages.begin(), fiber.stages.end(), "rigid"), 1);
+  EXPECT_EQ(std::count(fiber.stages.begin(), fiber.stages.end(), "fiber flow"), 1);
   EXPECT_EQ(fiber.fibers, 1u);
   EXPECT_TRUE(std::filesystem::exists(dir / "fibers.pvd"));
   EXPECT_TRUE(std::filesystem::exists(dir / "jeffery.svg"));

@@ -1,0 +1,97 @@
+#include "mps/FiberAmbientFlow.h"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+namespace fibermps {
+namespace {
+
+// The weighted sums of one fiber's fit, positions relative to its centre.
+struct Moments {
+  double w = 0.0;
+  Vec2 x = Vec2::Zero(), u = Vec2::Zero();
+  Mat2 xx = Mat2::Zero(), ux = Mat2::Zero();
+
+  void add(double weight, const Vec2& position, const Vec2& velocity) {
+    w += weight;
+    x += weight * position;
+    u += weight * velocity;
+    xx.noalias() += weight * position * position.transpose();
+    ux.noalias() += weight * velocity * position.transpose();
+  }
+  // L of the fit; false when the points do not span the plane.
+  bool gradient(Mat2& L) const {
+    if (!(w > 0.0)) return false;
+    const Vec2 xm = x / w, um = u / w;
+    const Mat2 spread = xx / w - xm * xm.transpose();
+    const double trace = spread.trace();
+    if (!(spread.determinant() > 1e-6 * trace * trace)) return false;
+    L = (ux / w - um * xm.transpose()) * spread.inverse();
+    return true;
+  }
+};
+
+// Distance from p to the segment [a, b].
+double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double length2 = ab.squaredNorm();
+  const double t = length2 > 0.0 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+}  // namespace
+
+int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, const FiberSet& fibers,
+                     std::vector<AmbientFlow>& out) {
+  const int n = static_cast<int>(particles.size());
+  const int count = static_cast<int>(fibers.size());
+  // Each fiber's particles, in particle order.
+  std::vector<int> start(count + 1, 0), members;
+  for (int i = 0; i < n; ++i)
+    if (particles.fiberId[i] >= 0 && particles.fiberId[i] < count) ++start[particles.fiberId[i] + 1];
+  for (int f = 0; f < count; ++f) start[f + 1] += start[f];
+  members.resize(start[count]);
+  std::vector<int> next(start.begin(), start.end() - 1);
+  for (int i = 0; i < n; ++i)
+    if (particles.fiberId[i] >= 0 && particles.fiberId[i] < count) members[next[particles.fiberId[i]]++] = i;
+
+  const double radius = kFitRadius * nb.kernel.l0, closest = 0.5 * nb.kernel.l0;
+  out.assign(count, AmbientFlow{});
+  std::vector<int> seen(n, -1);  // the fiber that last visited a particle
+  int unfitted = 0;
+  for (int f = 0; f < count; ++f) {
+    if (start[f] == start[f + 1]) {
+      ++unfitted;
+      continue;
+    }
+    const Fiber& fiber = fibers.fibers[f];
+    // The axis at the particles' provisional positions, relative to the centre at r^k.
+    const Vec2 a = nb.domain.minimumImage(particles.position[members[start[f]]] - fiber.centre);
+    const Vec2 b = nb.domain.minimumImage(particles.position[members[start[f + 1] - 1]] - fiber.centre);
+    Moments m;
+    // Adds particle k to the fit if it belongs there; false if it was already visited.
+    const auto visit = [&](int k) {
+      if (seen[k] == f) return false;
+      seen[k] = f;
+      if (!isMovable(particles.kind[k]) || particles.fiberId[k] == f) return true;
+      const Vec2 x = nb.domain.minimumImage(particles.position[k] - fiber.centre);
+      const double d = distanceToSegment(x, a, b);
+      if (d < radius) m.add(radius / std::max(d, closest) - 1.0, x, particles.velocity[k]);
+      return true;
+    };
+    for (int s = start[f]; s < start[f + 1]; ++s) {
+      const int i = members[s];
+      for (int p = nb.list.begin(i); p < nb.list.end(i); ++p) {
+        const int j = nb.list.index[p];
+        if (!visit(j)) continue;
+        for (int q = nb.list.begin(j); q < nb.list.end(j); ++q) visit(nb.list.index[q]);
+      }
+    }
+    out[f].fitted = m.gradient(out[f].gradient);
+    if (!out[f].fitted) ++unfitted;
+  }
+  return unfitted;
+}
+
+}  // namespace fibermps

@@ -1,0 +1,74 @@
+// The flow around a fiber that sets its Jeffery rotation (mps/FiberAmbientFlow.h): the fit
+// recovers a linear velocity field exactly on a shaken lattice, whatever the fiber's own
+// particles and the walls do, and a fiber in a void gets no fit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/CellGrid.h"
+#include "mps/FiberAmbientFlow.h"
+
+namespace fibermps {
+namespace {
+
+constexpr double kL0 = 0.25e-3;
+
+// A 24 x 24 shaken lattice in the linear flow u0 + G x, with a 4-particle fiber at the
+// centre (its particles move at some other, arbitrary velocity) and a row of walls.
+struct FiberInFlow {
+  ParticleSet particles;
+  FiberSet fibers;
+  Domain domain;
+  Kernel kernel = makeKernel(kL0, 2.1);
+  NeighbourList list;
+
+  FiberInFlow(const Mat2& G, const Vec2& u0, bool fluid = true) {
+    fibers.spacing = kL0;
+    Fiber f;
+    f.count = 4;
+    f.centre = Vec2(12 * kL0, 12 * kL0);
+    f.angle = 0.4;
+    f.firstId = 0;
+    for (int k = 0; k < 4; ++k) particles.add(f.centre + fibers.offset(f, k), ParticleKind::Fiber, Vec2(3.0, -2.0), 0);
+    fibers.fibers.push_back(f);
+    const int n = 24;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const double shake = 0.25 * kL0 * std::sin(7.0 * i + 3.0 * j);
+        const Vec2 p((i + 0.5) * kL0 + shake, (j + 0.5) * kL0 - 0.6 * shake);
+        if ((p - f.centre).norm() < 2.5 * kL0) continue;  // the fiber's room
+        const bool wall = j == 0;
+        if (!fluid && !wall) continue;
+        particles.add(p, wall ? ParticleKind::Wall : ParticleKind::Fluid, wall ? Vec2(9.0, 9.0) : Vec2(u0 + G * p));
+      }
+    CellGrid grid;
+    const double radius = 0.6 * kFitRadius * kL0;
+    grid.build(particles.position, domain, radius);
+    grid.findNeighbours(particles.position, domain, radius, list);
+  }
+  std::vector<AmbientFlow> fit() const {
+    std::vector<AmbientFlow> out;
+    fiberAmbientFlow({particles.position, list, kernel, domain}, particles, fibers, out);
+    return out;
+  }
+};
+
+TEST(FiberAmbientFlow, LinearFlowIsFittedExactlyAroundAFiber) {
+  Mat2 G;
+  G << 120.0, -340.0, 75.0, -120.0;
+  const FiberInFlow rig(G, Vec2(0.3, -0.1));
+  const std::vector<AmbientFlow> flow = rig.fit();
+  ASSERT_EQ(flow.size(), 1u);
+  ASSERT_TRUE(flow[0].fitted);
+  EXPECT_LT((flow[0].gradient - G).cwiseAbs().maxCoeff(), 1e-10 * G.cwiseAbs().maxCoeff());
+}
+
+TEST(FiberAmbientFlow, AFiberWithNoMovableNeighboursHasNoFit) {
+  const FiberInFlow rig(Mat2::Identity(), Vec2::Zero(), /*fluid=*/false);
+  const std::vector<AmbientFlow> flow = rig.fit();
+  ASSERT_EQ(flow.size(), 1u);
+  EXPECT_FALSE(flow[0].fitted);
+}
+
+}  // namespace
+}  // namespace fibermps
