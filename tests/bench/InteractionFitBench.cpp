@@ -5,8 +5,8 @@
 // cores, about 12 min for 10 runs at 10 %) into OUT/vf10 and OUT/vf40; the charts are
 // OUT/vf*/fit_ci.svg. Not a test: prints figures.
 // Usage: bench_fit_ci [--runs N] [--aspect R] [--out DIR]
-//   --aspect: r of the model (default 2.26, the explicit 4-particle fiber's r_e from
-//   Jeffery's period; 4 compares with the fiber's geometry)
+//   --aspect: r_e of the model, a number or infinite (default: the fibers' own r_e, which
+//   the paper's scenes set to infinite)
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -21,7 +21,7 @@
 int main(int argc, char** argv) {
   using namespace fibermps;
   int runs = 10;
-  std::string aspect = "2.26", out = "bench_fit_ci";
+  std::string aspect = "the fibers'", out = "bench_fit_ci";
   for (int k = 1; k < argc; ++k) {
     if (std::strcmp(argv[k], "--runs") == 0 && k + 1 < argc) runs = std::atoi(argv[++k]);
     else if (std::strcmp(argv[k], "--aspect") == 0 && k + 1 < argc) aspect = argv[++k];
@@ -31,8 +31,11 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const std::string model = "analysis.orientation_model={\"aspect_ratio\":" + aspect +
-                            ",\"interaction\":[0,0.001,0.002,0.005,0.01,0.02,0.05]}";
+  const std::string ratio = aspect == "the fibers'" ? ""
+                            : aspect == "infinite" ? "\"aspect_ratio\":\"infinite\","
+                                                   : "\"aspect_ratio\":" + aspect + ",";
+  const std::string model =
+      "analysis.orientation_model={" + ratio + "\"interaction\":[0,0.001,0.002,0.005,0.01,0.02,0.05]}";
   for (const char* fraction : {"10", "40"}) {
     const std::filesystem::path dir = std::filesystem::path(out) / (std::string("vf") + fraction);
     const auto start = std::chrono::steady_clock::now();
