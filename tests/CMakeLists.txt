@@ -3,7 +3,8 @@ include(GoogleTest)
 # Tests read the ready-made scenes from the source tree and may run the CLI binary.
 set(FIBERMPS_TEST_DEFINITIONS
   FIBERMPS_SCENES_DIR="${PROJECT_SOURCE_DIR}/scenes"
-  FIBERMPS_BINARY="$<TARGET_FILE:fibermps>")
+  FIBERMPS_BINARY="$<TARGET_FILE:fibermps>"
+  FIBERMPS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 function(fibermps_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT" "SOURCES;LIBS" ${ARGN})
@@ -94,6 +95,9 @@ add_dependencies(ensemble_test fibermps)
 if(FIBERMPS_HAVE_MPI AND MPIEXEC_EXECUTABLE)  # the MPI case runs `mpirun -np 2 fibermps ensemble`
   target_compile_definitions(ensemble_test PRIVATE FIBERMPS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
+fibermps_test(output_test LABEL validation TIMEOUT 300
+  SOURCES validation/OutputTest.cpp LIBS fibermps_app_lib ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS output_test MODULES ${VTK_LIBRARIES})
 fibermps_test(jeffery_test LABEL validation TIMEOUT 900
   SOURCES validation/JefferyTest.cpp LIBS fibermps_app_lib)
 fibermps_test(fiber_contact_test LABEL validation TIMEOUT 900

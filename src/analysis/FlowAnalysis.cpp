@@ -67,7 +67,8 @@ std::vector<NamedField> FlowAnalysis::frameFields(const ParticleSet& particles, 
   if (needsGradient() && gradientFor_ != n) computeGradient(particles);
   std::vector<NamedField> out;
   for (const std::string& name : spec_.fields) {
-    NamedField field{name, std::vector<double>(n, 0.0)};
+    NamedField field{name, std::vector<double>(n, 0.0),
+                     name == "shear_rate" || name == "vorticity" ? "1/s" : name == "orientation_angle" ? "deg" : "1"};
     for (std::size_t i = 0; i < n; ++i) {
       double& v = field.values[i];
       if (name == "shear_rate") {

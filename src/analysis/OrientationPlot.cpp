@@ -41,7 +41,9 @@ std::string orientationHistogramsSvg(const std::vector<RegionSample>& samples, c
     const double x0 = (k % kColumns) * cellW + kMargin, y0 = 40 + (k / kColumns) * cellH + kMargin;
     svg << "<text x=\"" << x0 << "\" y=\"" << y0 - 8 << "\" font-weight=\"bold\">" << s.region << "</text>"
         << "<text x=\"" << x0 + 40 << "\" y=\"" << y0 - 8 << "\">"
-        << format("t = %.4g s, %g fibers, a11 = %.3f", s.time, static_cast<double>(s.stats.total), s.stats.a11)
+        << (s.stats.total > 0 ? format("t = %.4g s, %g fibers, a11 = %.3f", s.time, static_cast<double>(s.stats.total),
+                                       s.stats.a11)
+                              : format("t = %.4g s, no fibers", s.time))
         << "</text>\n";
     svg << "<rect x=\"" << x0 << "\" y=\"" << y0 << "\" width=\"" << kChartW << "\" height=\"" << kChartH
         << "\" fill=\"none\" stroke=\"#888\"/>\n";

@@ -324,10 +324,15 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
 
   try {
     if (!resume) removeStaleFrames(dir);
+    const bool writesPnd = std::find(scene.output.fields.begin(), scene.output.fields.end(), "pnd") !=
+                           scene.output.fields.end();
+    std::vector<double> framePnd;
     const auto writeFrameOf = [&](const ParticleSet& state, const FiberSet& fibers, double time) {
       lastFrameTime = time;
       ScopedStageTimer t(solver.timers(), "output");
-      frames->write(state, time, flow ? flow->frameFields(state, fibers) : std::vector<NamedField>{});
+      if (writesPnd) solver.numberDensityOf(state, framePnd);
+      frames->write(state, time, flow ? flow->frameFields(state, fibers) : std::vector<NamedField>{},
+                    writesPnd ? &framePnd : nullptr);
       if (fiberFrames) fiberFrames->write(fibers, time);
       summary.framesWritten = frames->framesWritten();
     };

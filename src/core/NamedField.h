@@ -8,6 +8,7 @@ namespace fibermps {
 struct NamedField {
   std::string name;
   std::vector<double> values;
+  std::string unit = "1";  // SI; "1" for a pure number
 };
 
 }  // namespace fibermps

@@ -2,6 +2,8 @@
 
 #include "io/VtkArrays.h"
 
+#include <cmath>
+
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -11,7 +13,7 @@
 #include <vtkSmartPointer.h>
 
 namespace fibermps {
-void writeFibersVtp(const FiberSet& fibers, const std::string& path) {
+void writeFibersVtp(const FiberSet& fibers, const std::string& path, double time) {
   const std::size_t n = fibers.size();
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
@@ -30,19 +32,27 @@ void writeFibersVtp(const FiberSet& fibers, const std::string& path) {
   poly->SetPoints(points);
   poly->SetLines(lines);
   vtkCellData* cells = poly->GetCellData();
-  addScalarArray<vtkIntArray>(cells, "fiber_id", n, [](std::size_t f) { return static_cast<int>(f); });
-  addScalarArray<vtkDoubleArray>(cells, "angle", n,
-                                [&](std::size_t f) { return foldedAngleDegrees(fibers.fibers[f].angle); });
-  addScalarArray<vtkDoubleArray>(cells, "angular_velocity", n,
-                                [&](std::size_t f) { return fibers.fibers[f].angularVelocity; });
-  addScalarArray<vtkIntArray>(cells, "contacts", n, [&](std::size_t f) { return fibers.fibers[f].contacts; });
+  vtkFieldData* field = poly->GetFieldData();
+  addTimeValue(field, time);
+  const auto& f = fibers.fibers;
+  addScalarArray<vtkIntArray>(cells, field, "fiber_id", "1", n, [](std::size_t k) { return static_cast<int>(k); });
+  addScalarArray<vtkDoubleArray>(cells, field, "angle", "deg", n,
+                                 [&](std::size_t k) { return foldedAngleDegrees(f[k].angle); });
+  addVectorArray(cells, field, "direction", "1", n, [&](std::size_t k) { return fibers.axis(f[k]); });
+  addScalarArray<vtkDoubleArray>(cells, field, "a11", "1", n,
+                                 [&](std::size_t k) { return std::pow(std::cos(f[k].angle), 2); });
+  addScalarArray<vtkDoubleArray>(cells, field, "a12", "1", n,
+                                 [&](std::size_t k) { return std::cos(f[k].angle) * std::sin(f[k].angle); });
+  addScalarArray<vtkDoubleArray>(cells, field, "angular_velocity", "rad/s", n,
+                                 [&](std::size_t k) { return f[k].angularVelocity; });
+  addScalarArray<vtkIntArray>(cells, field, "contacts", "1", n, [&](std::size_t k) { return f[k].contacts; });
   writePolyDataFile(poly, path);
 }
 
 FiberFrameWriter::FiberFrameWriter(std::string outputDir) : series_(std::move(outputDir), "fibers", "fibers") {}
 
 void FiberFrameWriter::write(const FiberSet& fibers, double time) {
-  writeFibersVtp(fibers, series_.nextPath());
+  writeFibersVtp(fibers, series_.nextPath(), time);
   series_.added(time);
 }
 

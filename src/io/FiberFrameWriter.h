@@ -1,7 +1,10 @@
 #pragma once
 // Fiber frames: DIR/fibers.pvd and DIR/fibers/fibers_NNNNNN.vtp, one line cell per fiber
 // from end to end (its full length, N l0), with cell data fiber_id, angle (degrees from x
-// in [0, 180)), angular_velocity (rad/s, counter-clockwise positive) and contacts.
+// in [0, 180)), direction (unit vector), a11 and a12 (the fiber's own p p^T),
+// angular_velocity (rad/s, counter-clockwise positive) and contacts, and the field data
+// of every frame (TimeValue, units; docs/output.md). A frame without fibers has the same
+// arrays with no tuples.
 #include <string>
 
 #include "core/FiberSet.h"
@@ -22,6 +25,6 @@ class FiberFrameWriter {
   VtpSeries series_;
 };
 
-void writeFibersVtp(const FiberSet& fibers, const std::string& path);
+void writeFibersVtp(const FiberSet& fibers, const std::string& path, double time = 0.0);
 
 }  // namespace fibermps

@@ -30,8 +30,8 @@ bool wants(const std::vector<std::string>& fields, const char* name) {
 
 }  // namespace
 
-void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fields,
-                       const std::string& path, const std::vector<NamedField>& extra) {
+void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fields, const std::string& path,
+                       double time, const std::vector<NamedField>& extra, const std::vector<double>* pnd) {
   const std::size_t n = p.size();
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();  // float32 would lose digits at millimetre scale
@@ -47,32 +47,34 @@ void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fie
   poly->SetVerts(vertices);
 
   vtkPointData* data = poly->GetPointData();
-  addScalarArray<vtkIntArray>(data, "id", n, [&](std::size_t i) { return p.id[i]; });
-  if (wants(fields, "velocity")) {
-    auto v = vtkSmartPointer<vtkDoubleArray>::New();
-    v->SetName("velocity");
-    v->SetNumberOfComponents(3);  // 3 components so ParaView glyphs work directly
-    v->SetNumberOfTuples(static_cast<vtkIdType>(n));
-    for (std::size_t i = 0; i < n; ++i)
-      v->SetTuple3(static_cast<vtkIdType>(i), p.velocity[i].x(), p.velocity[i].y(), 0.0);
-    poly->GetPointData()->AddArray(v);
-  }
+  vtkFieldData* field = poly->GetFieldData();
+  addTimeValue(field, time);
+  addScalarArray<vtkIntArray>(data, field, "id", "1", n, [&](std::size_t i) { return p.id[i]; });
+  if (wants(fields, "velocity"))
+    addVectorArray(data, field, "velocity", "m/s", n, [&](std::size_t i) { return p.velocity[i]; });
   if (wants(fields, "pressure"))
-    addScalarArray<vtkDoubleArray>(data, "pressure", n, [&](std::size_t i) { return p.pressure[i]; });
-  if (wants(fields, "pnd"))
-    addScalarArray<vtkDoubleArray>(data, "pnd", n, [&](std::size_t i) { return p.pnd[i]; });
-  if (wants(fields, "kind"))
-    addScalarArray<vtkIntArray>(data, "kind", n, [&](std::size_t i) { return int(p.kind[i]); });
+    addScalarArray<vtkDoubleArray>(data, field, "pressure", "Pa", n, [&](std::size_t i) { return p.pressure[i]; });
+  if (wants(fields, "pnd")) {
+    const std::vector<double>& values = pnd ? *pnd : p.pnd;
+    addScalarArray<vtkDoubleArray>(data, field, "pnd", "1", n, [&](std::size_t i) { return values[i]; });
+  }
+  if (wants(fields, "kind")) {
+    addScalarArray<vtkIntArray>(data, field, "kind", "1", n, [&](std::size_t i) { return int(p.kind[i]); });
+    std::vector<std::string> names;
+    for (int k = 0; k < kParticleKindCount; ++k) names.push_back(kindName(static_cast<ParticleKind>(k)));
+    addFieldText(field, "kind_names", names);  // kind_names[k] names kind k
+  }
   if (wants(fields, "fiber_id"))
-    addScalarArray<vtkIntArray>(data, "fiber_id", n, [&](std::size_t i) { return p.fiberId[i]; });
+    addScalarArray<vtkIntArray>(data, field, "fiber_id", "1", n, [&](std::size_t i) { return p.fiberId[i]; });
   if (wants(fields, "free_surface"))
-    addScalarArray<vtkUnsignedCharArray>(data, "free_surface", n,
-                                    [&](std::size_t i) { return p.freeSurface[i]; });
-  for (const NamedField& field : extra) {
-    if (field.values.size() != n)
-      throw std::runtime_error("field " + field.name + " has " + std::to_string(field.values.size()) +
+    addScalarArray<vtkUnsignedCharArray>(data, field, "free_surface", "1", n,
+                                         [&](std::size_t i) { return p.freeSurface[i]; });
+  for (const NamedField& extraField : extra) {
+    if (extraField.values.size() != n)
+      throw std::runtime_error("field " + extraField.name + " has " + std::to_string(extraField.values.size()) +
                                " values for " + std::to_string(n) + " particles");
-    addScalarArray<vtkDoubleArray>(data, field.name.c_str(), n, [&](std::size_t i) { return field.values[i]; });
+    addScalarArray<vtkDoubleArray>(data, field, extraField.name.c_str(), extraField.unit.c_str(), n,
+                                   [&](std::size_t i) { return extraField.values[i]; });
   }
 
   writePolyDataFile(poly, path);
@@ -81,8 +83,9 @@ void writeParticlesVtp(const ParticleSet& p, const std::vector<std::string>& fie
 FrameWriter::FrameWriter(std::string outputDir, std::vector<std::string> fields)
     : series_(std::move(outputDir), "frames", "frame"), fields_(std::move(fields)) {}
 
-void FrameWriter::write(const ParticleSet& particles, double time, const std::vector<NamedField>& extra) {
-  writeParticlesVtp(particles, fields_, series_.nextPath(), extra);
+void FrameWriter::write(const ParticleSet& particles, double time, const std::vector<NamedField>& extra,
+                        const std::vector<double>* pnd) {
+  writeParticlesVtp(particles, fields_, series_.nextPath(), time, extra, pnd);
   series_.added(time);
 }
 

@@ -83,6 +83,15 @@ bool FluidSolver::updateNumberDensity(std::string& problem) {
   return true;
 }
 
+void FluidSolver::numberDensityOf(const ParticleSet& state, std::vector<double>& pnd) const {
+  CellGrid grid;
+  NeighbourList list;
+  std::vector<int> count;
+  grid.build(state.position, domain_, kernel_.re);
+  grid.findNeighbours(state.position, domain_, kernel_.re, list);
+  numberDensity(Neighbourhood{state.position, list, kernel_, domain_}, pnd, count);
+}
+
 StepOutcome FluidSolver::step(double dt) {
   {
     // A caller's dt above the stable limit would throw particles through each other: the

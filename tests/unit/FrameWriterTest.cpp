@@ -13,11 +13,48 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include <vtkCellData.h>
+#include <vtkFieldData.h>
+#include <vtkStringArray.h>
+#include <regex>
 
 #include "io/FiberFrameWriter.h"
 #include "io/FrameWriter.h"
 
 namespace fibermps {
+namespace {
+
+vtkSmartPointer<vtkPolyData> readVtp(const std::filesystem::path& path) {
+  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+  reader->SetFileName(path.string().c_str());
+  reader->Update();
+  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
+  return poly;
+}
+
+std::string fieldText(vtkPolyData* poly, const std::string& name, int index = 0) {
+  auto* text = vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray(name.c_str()));
+  return text && index < text->GetNumberOfValues() ? text->GetValue(index) : std::string("(none)");
+}
+
+double timeValue(vtkPolyData* poly) {
+  auto* t = vtkDoubleArray::SafeDownCast(poly->GetFieldData()->GetArray("TimeValue"));
+  return t && t->GetNumberOfTuples() == 1 ? t->GetValue(0) : -1.0;
+}
+
+// Every file of a series against its .pvd: each frame's TimeValue is the time listed.
+void expectTimesMatchThePvd(const std::filesystem::path& dir, const std::string& name) {
+  std::ifstream pvd(dir / (name + ".pvd"));
+  std::stringstream text;
+  text << pvd.rdbuf();
+  const std::string xml = text.str();
+  const std::regex entry("timestep=\"([^\"]+)\"[^>]*file=\"([^\"]+)\"");
+  int count = 0;
+  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), entry); it != std::sregex_iterator(); ++it, ++count)
+    EXPECT_DOUBLE_EQ(timeValue(readVtp(dir / (*it)[2].str())), std::stod((*it)[1].str())) << (*it)[2].str();
+  EXPECT_GT(count, 0);
+}
+
+}  // namespace
 
 TEST(FrameWriter, FramesReadBackWithVtkAndSeriesListsThem) {
   const auto dir = std::filesystem::temp_directory_path() / "fibermps_frame_test";
@@ -54,6 +91,17 @@ TEST(FrameWriter, FramesReadBackWithVtkAndSeriesListsThem) {
   ASSERT_NE(fiber, nullptr);
   EXPECT_EQ(fiber->GetValue(10), 2);
   for (const char* name : {"pnd", "free_surface", "id"}) EXPECT_NE(poly->GetPointData()->GetArray(name), nullptr) << name;
+  // The field data: the time, every array's unit, the kinds' names.
+  EXPECT_DOUBLE_EQ(timeValue(poly), 0.125);
+  EXPECT_EQ(fieldText(poly, "TimeValue_unit"), "s");
+  for (int a = 0; a < poly->GetPointData()->GetNumberOfArrays(); ++a)
+    EXPECT_NE(fieldText(poly, std::string(poly->GetPointData()->GetArrayName(a)) + "_unit"), "(none)")
+        << poly->GetPointData()->GetArrayName(a);
+  EXPECT_EQ(fieldText(poly, "velocity_unit"), "m/s");
+  EXPECT_EQ(fieldText(poly, "pressure_unit"), "Pa");
+  for (int k = 0; k < kParticleKindCount; ++k)
+    EXPECT_EQ(fieldText(poly, "kind_names", k), kindName(static_cast<ParticleKind>(k)));
+  expectTimesMatchThePvd(dir, "frames");
 
   std::ifstream pvd(dir / "frames.pvd");
   std::stringstream text;
@@ -103,6 +151,46 @@ TEST(FiberFrameWriter, OneLinePerFiberWithItsAngleAndContacts) {
   EXPECT_NEAR(angle->GetValue(1), 30.0, 1e-9);
   EXPECT_EQ(contacts->GetValue(0), 2);
   EXPECT_DOUBLE_EQ(omega->GetValue(0), -12.5);
+  // The direction: a unit vector along the folded angle (for glyphs), and a11, a12 of it.
+  auto* direction = vtkDoubleArray::SafeDownCast(poly->GetCellData()->GetArray("direction"));
+  auto* a11 = vtkDoubleArray::SafeDownCast(poly->GetCellData()->GetArray("a11"));
+  auto* a12 = vtkDoubleArray::SafeDownCast(poly->GetCellData()->GetArray("a12"));
+  ASSERT_TRUE(direction && a11 && a12);
+  ASSERT_EQ(direction->GetNumberOfComponents(), 3);
+  for (int f = 0; f < 2; ++f) {
+    double d[3];
+    direction->GetTuple(f, d);
+    EXPECT_NEAR(std::hypot(d[0], d[1]), 1.0, 1e-12);
+    const double folded = angle->GetValue(f) * M_PI / 180;  // the same line, either way along it
+    EXPECT_NEAR(std::abs(d[0] * std::sin(folded) - d[1] * std::cos(folded)), 0.0, 1e-12);
+    EXPECT_NEAR(a11->GetValue(f), d[0] * d[0], 1e-12);
+    EXPECT_NEAR(a12->GetValue(f), d[0] * d[1], 1e-12);
+  }
+  EXPECT_NEAR(a11->GetValue(1), 0.75, 1e-12);  // 30 degrees
+  EXPECT_DOUBLE_EQ(timeValue(poly), 0.5);
+  EXPECT_EQ(fieldText(poly, "angle_unit"), "deg");
+  EXPECT_EQ(fieldText(poly, "angular_velocity_unit"), "rad/s");
+  expectTimesMatchThePvd(dir, "fibers");
+  std::filesystem::remove_all(dir);
+}
+
+// A fill starts without fibers: its first fiber frame still lists every array, with no
+// tuples, so ParaView knows them from the first time step.
+TEST(FiberFrameWriter, AFrameWithoutFibersHasEveryArray) {
+  const auto dir = std::filesystem::temp_directory_path() / "fibermps_empty_fiber_frame_test";
+  std::filesystem::remove_all(dir);
+  FiberSet fibers;
+  fibers.spacing = 0.25e-3;
+  FiberFrameWriter writer(dir.string());
+  writer.write(fibers, 0.0);
+  vtkSmartPointer<vtkPolyData> poly = readVtp(dir / "fibers" / "fibers_000000.vtp");
+  EXPECT_EQ(poly->GetNumberOfLines(), 0);
+  for (const char* name : {"fiber_id", "angle", "direction", "a11", "a12", "angular_velocity", "contacts"}) {
+    vtkDataArray* array = poly->GetCellData()->GetArray(name);
+    ASSERT_NE(array, nullptr) << name;
+    EXPECT_EQ(array->GetNumberOfTuples(), 0) << name;
+  }
+  EXPECT_DOUBLE_EQ(timeValue(poly), 0.0);
   std::filesystem::remove_all(dir);
 }
 

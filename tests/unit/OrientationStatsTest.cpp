@@ -110,4 +110,13 @@ TEST(OrientationPlot, OneChartPerRegionWithABarPerBin) {
   EXPECT_EQ(bars, 36u);
 }
 
+// A region without fibers says so instead of showing an a11 of 0.
+TEST(OrientationPlot, AnEmptyRegionSaysNoFibers) {
+  RegionSample empty{0.2, "K", orientationStats({}), 0, {}}, full{0.2, "A", orientationStats({0.0}), 0, {}};
+  const std::string svg = orientationHistogramsSvg({empty, full}, "test");
+  EXPECT_NE(svg.find("t = 0.2 s, no fibers"), std::string::npos) << svg;
+  EXPECT_EQ(svg.find("0 fibers"), std::string::npos);
+  EXPECT_NE(svg.find("t = 0.2 s, 1 fibers, a11 = 1.000"), std::string::npos);
+}
+
 }  // namespace fibermps
