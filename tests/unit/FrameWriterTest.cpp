@@ -18,18 +18,13 @@
 #include <regex>
 
 #include "io/FiberFrameWriter.h"
+#include "support/VtkFrames.h"
 #include "io/FrameWriter.h"
 
 namespace fibermps {
 namespace {
 
-vtkSmartPointer<vtkPolyData> readVtp(const std::filesystem::path& path) {
-  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  reader->SetFileName(path.string().c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
-  return poly;
-}
+using testing::readVtp;
 
 std::string fieldText(vtkPolyData* poly, const std::string& name, int index = 0) {
   auto* text = vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray(name.c_str()));

@@ -20,17 +20,12 @@
 #include <vtkXMLPolyDataReader.h>
 
 #include "support/RunScene.h"
+#include "support/VtkFrames.h"
 
 namespace fibermps {
 namespace {
 
-vtkSmartPointer<vtkPolyData> readVtp(const std::filesystem::path& path) {
-  auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  reader->SetFileName(path.string().c_str());
-  reader->Update();
-  vtkSmartPointer<vtkPolyData> poly = reader->GetOutput();
-  return poly;
-}
+using testing::readVtp;
 
 std::filesystem::path lastFile(const std::filesystem::path& folder) {
   std::filesystem::path last;
@@ -74,8 +69,10 @@ TEST_F(Output, ParticleFramesCarryTheirTimeUnitsAndTrueNumberDensity) {
       if (kind->GetValue(i) == 0) lowest = std::min(lowest, pnd->GetValue(i));
     EXPECT_GT(lowest, 1.0) << name;  // n0 is 6.54; a particle with one neighbour has >= 0.05
   }
-  const double t = vtkDoubleArray::SafeDownCast(readVtp(dir_ / "frames" / "frame_000002.vtp")->GetFieldData()->GetArray("TimeValue"))->GetValue(0);
-  EXPECT_NEAR(t, 0.004, 1e-12);
+  const vtkSmartPointer<vtkPolyData> last = readVtp(dir_ / "frames" / "frame_000002.vtp");
+  auto* time = vtkDoubleArray::SafeDownCast(last->GetFieldData()->GetArray("TimeValue"));
+  ASSERT_NE(time, nullptr);
+  EXPECT_NEAR(time->GetValue(0), 0.004, 1e-12);
 }
 
 TEST_F(Output, FiberFramesHaveEveryArrayAndUnitDirections) {
