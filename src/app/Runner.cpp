@@ -86,7 +86,7 @@ std::string describeScene(const LoadedScene& loaded) {
     out << " Fibers: " << fibers.size() << " of " << s.fibers.particlesPerFiber << " particles ("
         << p.count(ParticleKind::Fiber) << " fiber particles, density " << fibers.density
         << " kg/m^3), rigid in the implicit viscous solve, Jeffery rotation with r_e = "
-        << (std::isinf(fibers.equivalentAspectRatio) ? std::string("infinite (the rigid fit alone)")
+        << (std::isinf(fibers.equivalentAspectRatio) ? std::string("infinite (a line, lambda = 1)")
                                                      : std::to_string(fibers.equivalentAspectRatio))
         << ", rigid stage in Bullet against " << loaded.geometry.wallSlabs.size()
         << " wall slabs (friction " << fibers.friction << ")"

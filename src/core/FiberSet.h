@@ -25,7 +25,8 @@ struct FiberSet {
   double spacing = 0.0;   // l0, m
   double friction = 0.0;  // Coulomb coefficient in fiber contacts
   // Jeffery's equivalent aspect ratio r_e of every fiber (core/Jeffery.h): the rigid stage
-  // turns a fiber at lambda(r_e); infinity is the rigid fit of Eq. 11-12 alone.
+  // turns a fiber at lambda(r_e); infinity is a line, lambda = 1, what the rigid fit of
+  // Eq. 12 gives for particles on a line in a linear flow.
   double equivalentAspectRatio = INFINITY;
   // Fluid clearance, in l0: after Bullet has moved the fibers, a fluid particle closer than
   // this to a fiber particle is moved out to it (see mps/FiberClearance.h). 0: off.

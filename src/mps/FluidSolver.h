@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/CellGrid.h"
-#include "core/Jeffery.h"
 #include "core/Domain.h"
+#include "core/Jeffery.h"
 #include "core/Kernel.h"
 #include "core/ParticleSet.h"
 #include "core/StageTimers.h"
