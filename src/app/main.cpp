@@ -104,6 +104,17 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, stdout);
     return 0;
   }
+  // Any command's --help: its usage line, then the whole usage.
+  for (std::size_t k = 1; k < args.size(); ++k)
+    if (args[k] == "--help" || args[k] == "-h") {
+      const std::string usage = kUsage, key = "fibermps " + args[0] + " ";
+      const std::size_t at = usage.find(key);
+      if (at == std::string::npos) return usageError("unknown command \"" + args[0] + "\"");
+      const std::size_t end = usage.find("\n       fibermps ", at);
+      std::printf("usage: %s\n\n", usage.substr(at, end == std::string::npos ? std::string::npos : end - at).c_str());
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
   if (args[0] == "--version") {
     std::printf("fibermps %s\n", FIBERMPS_VERSION);
     return 0;

@@ -45,7 +45,13 @@ void applyOverride(json& root, const std::string& assignment, SceneErrors& error
     return;
   }
   const std::string path = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  json value = json::parse(text, nullptr, false);
+  json value;
+  try {
+    value = json::parse(text, nullptr, false);
+  } catch (const json::exception& e) {  // a number out of range (1e999) throws even so
+    errors.push_back({"--set " + assignment, std::string("not a valid value: ") + e.what()});
+    return;
+  }
   if (value.is_discarded()) value = text;
   json* node = &root;
   std::stringstream parts(path);
@@ -403,14 +409,15 @@ Scene readScene(const json& root, SceneErrors& errors) {
 
 LoadedScene loadSceneText(const std::string& text, const std::vector<std::string>& overrides) {
   LoadedScene loaded;
-  json root = json::parse(text, nullptr, false, /*ignore_comments=*/true);
-  if (root.is_discarded()) {
-    try {
+  json root;
+  try {  // a number out of range (1e999) throws even without exceptions asked for
+    root = json::parse(text, nullptr, false, /*ignore_comments=*/true);
+    if (root.is_discarded()) {
       const json reparsed = json::parse(text, nullptr, true, true);  // throws the reason
       (void)reparsed;
-    } catch (const json::parse_error& e) {
-      loaded.errors.push_back({"", std::string("not valid JSON: ") + e.what()});
     }
+  } catch (const json::exception& e) {
+    loaded.errors.push_back({"", std::string("not valid JSON: ") + e.what()});
     return loaded;
   }
   if (!root.is_object()) {

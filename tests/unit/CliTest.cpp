@@ -42,6 +42,22 @@ TEST_F(Cli, HelpAndVersion) {
   EXPECT_NE(read(log).find("fibermps "), std::string::npos);
 }
 
+// Every command answers --help with its own usage line and exits 0.
+TEST_F(Cli, EveryCommandHasHelp) {
+  for (const char* command : {"run", "resume", "check", "ensemble", "merge", "fit-ci"}) {
+    EXPECT_EQ(run(std::string(command) + " --help", log), 0) << command;
+    const std::string text = read(log);
+    EXPECT_EQ(text.rfind("usage: fibermps " + std::string(command) + " ", 0), 0u) << text;
+  }
+  EXPECT_EQ(run("fly --help", log), 2);
+}
+
+// A number past double's range in a scene: one line, exit 2, no abort.
+TEST_F(Cli, NumberOutOfRangeInASceneExitsWith2) {
+  EXPECT_EQ(run("check " + scene(R"({"name": 1e999})").string(), log), 2);
+  EXPECT_NE(read(log).find("not valid JSON"), std::string::npos) << read(log);
+}
+
 TEST_F(Cli, BadArgumentsExitWith2) {
   EXPECT_EQ(run("", log), 2);
   EXPECT_EQ(run("fly scene.json", log), 2);

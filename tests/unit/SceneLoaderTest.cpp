@@ -121,6 +121,18 @@ TEST(SceneLoader, NotJson) {
   EXPECT_NE(s.errors[0].line().find("not valid JSON"), std::string::npos);
 }
 
+// A number past double's range is a JSON error of one line, not an abort.
+TEST(SceneLoader, NumberOutOfRangeIsAnErrorNotACrash) {
+  const LoadedScene s = loadSceneText("{\"name\": 1e999}");
+  ASSERT_EQ(s.errors.size(), 1u);
+  EXPECT_NE(s.errors[0].line().find("not valid JSON"), std::string::npos) << s.errors[0].line();
+  EXPECT_NE(s.errors[0].line().find("1e999"), std::string::npos) << s.errors[0].line();
+  const LoadedScene o = loadSceneText(kValid, {"time.end=1e999"});
+  ASSERT_EQ(o.errors.size(), 1u);
+  EXPECT_NE(o.errors[0].line().find("time.end: found \"1e999\", expected a number > 0"), std::string::npos)
+      << o.errors[0].line();
+}
+
 TEST(SceneLoader, OverridesApplyBeforeValidation) {
   const LoadedScene s = loadSceneText(kValid, {"time.end=0.5", "geometry.fluid_blocks.0.velocity=[1,0]"});
   ASSERT_TRUE(s.ok()) << s.errors.front().line();
