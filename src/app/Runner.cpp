@@ -174,6 +174,8 @@ int runFrom(LoadedScene& loaded, const RunOptions& options, RunSummary& summary,
   double wallBefore = 0.0;  // wall time of the processes before a resume
   const auto finish = [&](const std::string& status, const std::string& message, int code) {
     summary.message = message;
+    for (int k = 0; k < kParticleKindCount; ++k)
+      summary.particleCountsAtEnd[k] = particles.count(static_cast<ParticleKind>(k));
     if (fill) {
       summary.fillWatched = true;
       summary.fullAt = fill->fullAt();

@@ -13,7 +13,8 @@ namespace fibermps {
 struct RunSummary {
   std::string sceneName;
   unsigned seed = 0;
-  std::array<std::size_t, kParticleKindCount> particleCounts{};
+  std::array<std::size_t, kParticleKindCount> particleCounts{};       // at the start
+  std::array<std::size_t, kParticleKindCount> particleCountsAtEnd{};  // when the run stopped
   long steps = 0;
   double simulatedTime = 0.0;
   double endTime = 0.0;

@@ -11,10 +11,13 @@ std::string summaryToJson(const RunSummary& s) {
   j["status"] = s.status;
   j["message"] = s.message;
   j["exit_code"] = s.exitCode;
-  nlohmann::ordered_json counts;
-  for (int k = 0; k < kParticleKindCount; ++k)
+  nlohmann::ordered_json counts, countsAtEnd;
+  for (int k = 0; k < kParticleKindCount; ++k) {
     counts[kindName(static_cast<ParticleKind>(k))] = s.particleCounts[k];
+    countsAtEnd[kindName(static_cast<ParticleKind>(k))] = s.particleCountsAtEnd[k];
+  }
   j["particles"] = counts;
+  j["particles_at_end"] = countsAtEnd;
   j["steps"] = s.steps;
   j["simulated_time"] = s.simulatedTime;
   j["end_time"] = s.endTime;

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -40,6 +42,14 @@ class Output : public ::testing::Test {
     const RunSummary s = testing::runSceneFile(testing::sceneFile("t_bifurcation.json"),
                                                {"time.end=0.004", "output.every=0.002"}, dir_);
     ASSERT_EQ(s.status, "ok") << s.message;
+    // summary.json counts the particles at the start and at the end: the inflow added resin.
+    EXPECT_EQ(s.particleCountsAtEnd[2], s.particleCounts[2]);  // dummy walls stay
+    EXPECT_GT(s.particleCountsAtEnd[0], s.particleCounts[0] + 100);
+    EXPECT_GT(s.particleCountsAtEnd[3], 0u);  // fibers came in with it
+    std::ifstream json(dir_ / "summary.json");
+    const std::string text((std::istreambuf_iterator<char>(json)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("\"particles_at_end\": {\n    \"fluid\": " + std::to_string(s.particleCountsAtEnd[0])),
+              std::string::npos) << text.substr(0, 400);
   }
   static void TearDownTestSuite() { std::filesystem::remove_all(dir_); }
   static std::filesystem::path dir_;
