@@ -158,8 +158,8 @@ FiberSet placeFibers(const Scene& scene, BuiltGeometry& geometry, SceneErrors& e
     const Candidate c{e.centre, e.angleDeg * M_PI / 180.0};
     const std::string problem = placer.problemWith(c);
     if (!problem.empty()) {
-      errors.push_back({e.path, "fiber at center [" + std::to_string(e.centre.x()) + ", " +
-                                    std::to_string(e.centre.y()) + "]: " + problem});
+      errors.push_back({e.path, "fiber at center [" + formatNumber(e.centre.x()) + ", " +
+                                    formatNumber(e.centre.y()) + "]: " + problem});
       continue;
     }
     placer.accept(c);
@@ -195,7 +195,7 @@ FiberSet placeFibers(const Scene& scene, BuiltGeometry& geometry, SceneErrors& e
     if (made < target)
       errors.push_back({g.path, "placed only " + std::to_string(made) + " of " + std::to_string(target) +
                                     " fibers without overlap (volume_fraction " +
-                                    std::to_string(g.volumeFraction) + " is too high for this region)"});
+                                    formatNumber(g.volumeFraction) + " is too high for this region)"});
   }
   placer.build();
   return fibers;

@@ -133,7 +133,7 @@ BuiltGeometry buildGeometry(const GeometrySpec& spec, double l0, SceneErrors& er
         ++added;
       }
     }
-    if (added == 0) errors.push_back({w.path, "holds no lattice site (spacing " + std::to_string(l0) + ")"});
+    if (added == 0) errors.push_back({w.path, "holds no lattice site (spacing " + formatNumber(l0) + ")"});
   }
 
   // Fluid blocks: no overlap with each other or with walls, inside the walls' extent.
@@ -183,7 +183,7 @@ BuiltGeometry buildGeometry(const GeometrySpec& spec, double l0, SceneErrors& er
                                         std::to_string(overlap) + " lattice sites"});
     if (added == 0 && overlap == 0)
       errors.push_back({block.path, "box " + boxText(block.lo, block.hi) +
-                                        " holds no particle at spacing " + std::to_string(l0)});
+                                        " holds no particle at spacing " + formatNumber(l0)});
   }
 
   // Lattice index across a periodic seam.

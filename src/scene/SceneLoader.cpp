@@ -141,9 +141,9 @@ void readPeriodic(JsonNode& geometry, double l0, GeometrySpec& spec) {
     spec.periodHi[a] = (*range)[1];
     const double cells = ((*range)[1] - (*range)[0]) / l0;
     if (l0 > 0 && std::abs(cells - std::round(cells)) > 1e-6)
-      periodic.error(axes[a], "period " + std::to_string((*range)[1] - (*range)[0]) +
+      periodic.error(axes[a], "period " + formatNumber((*range)[1] - (*range)[0]) +
                                   " is not a whole number of particle spacings (" +
-                                  std::to_string(cells) + " x l0)");
+                                  formatNumber(cells) + " x l0)");
     else if (l0 > 0 && std::round(cells) < 4)
       periodic.error(axes[a], "period must span at least 4 particle spacings");
   }
@@ -399,8 +399,8 @@ Scene readScene(const json& root, SceneErrors& errors) {
   top.rejectUnknownKeys();
 
   if (s.time.end > 0 && s.time.dtMax > s.time.end)
-    errors.push_back({"time.dt_max", "found " + std::to_string(s.time.dtMax) +
-                                         ", expected at most time.end = " + std::to_string(s.time.end)});
+    errors.push_back({"time.dt_max", "found " + formatNumber(s.time.dtMax) +
+                                         ", expected at most time.end = " + formatNumber(s.time.end)});
   scene.resolvedJson = resolved.dump(2);
   return scene;
 }
@@ -429,6 +429,20 @@ LoadedScene loadSceneText(const std::string& text, const std::vector<std::string
   loaded.scene = readScene(root, loaded.errors);
   if (!loaded.errors.empty()) return loaded;
   loaded.geometry = buildGeometry(loaded.scene.geometry, loaded.scene.spacing, loaded.errors);
+  if (!loaded.errors.empty() && !loaded.scene.geometry.fluidBlocks.empty() &&
+      loaded.geometry.particles.count(ParticleKind::Fluid) == 0) {
+    // Not one fluid particle at this spacing: every block and wall would say it holds none,
+    // and the cause is the spacing. One error for them all; other problems stay.
+    double widest = 0.0;
+    for (const FluidBlockSpec& b : loaded.scene.geometry.fluidBlocks) widest = std::max(widest, (b.hi - b.lo).minCoeff());
+    SceneErrors kept = {{"particles.spacing", "found " + formatNumber(loaded.scene.spacing) +
+                                                  ", at which no fluid block holds a particle (the widest is " +
+                                                  formatNumber(widest) + " m across)"}};
+    for (const SceneError& e : loaded.errors)
+      if (e.message.find("holds no") == std::string::npos) kept.push_back(e);
+    loaded.errors = kept;
+    return loaded;
+  }
   loaded.scene.solver.inflow.pistonIds = loaded.geometry.pistonIds;
   const std::vector<WallSpec>& walls = loaded.scene.geometry.walls;
   for (std::size_t w = 0; w < walls.size(); ++w)

@@ -133,6 +133,14 @@ TEST(SceneLoader, NumberOutOfRangeIsAnErrorNotACrash) {
       << o.errors[0].line();
 }
 
+// A spacing at which nothing fits is one error naming the spacing in %g, not one per
+// block and wall with sixty digits.
+TEST(SceneLoader, HugeSpacingIsOneShortError) {
+  const std::string e = only(loadSceneText(with("/particles/spacing", 1e60)));
+  EXPECT_NE(e.find("particles.spacing: found 1e+60, at which no fluid block holds a particle (the widest is 0.1 m across)"),
+            std::string::npos) << e;
+}
+
 TEST(SceneLoader, OverridesApplyBeforeValidation) {
   const LoadedScene s = loadSceneText(kValid, {"time.end=0.5", "geometry.fluid_blocks.0.velocity=[1,0]"});
   ASSERT_TRUE(s.ok()) << s.errors.front().line();
