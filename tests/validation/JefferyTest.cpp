@@ -94,6 +94,7 @@ struct OrbitCase {
   double re;
   double end;
 };
+void PrintTo(const OrbitCase& c, std::ostream* out) { *out << c.scene << " with r_e " << c.re; }
 class JefferyOrbit : public ::testing::TestWithParam<OrbitCase> {};
 
 TEST_P(JefferyOrbit, PeriodAndFirstQuarterFollowJeffery) {
@@ -110,7 +111,11 @@ TEST_P(JefferyOrbit, PeriodAndFirstQuarterFollowJeffery) {
 
 INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit,
                          ::testing::Values(OrbitCase{"jeffery_ar4.json", 4, 0.06}, OrbitCase{"jeffery_ar4.json", 10, 0.135},
-                                           OrbitCase{"jeffery_ar10.json", 10, 0.135}));
+                                           OrbitCase{"jeffery_ar10.json", 10, 0.135}),
+                         [](const ::testing::TestParamInfo<OrbitCase>& info) {
+                           return info.param.scene.substr(0, info.param.scene.find('.')) + "_re" +
+                                  std::to_string(static_cast<int>(info.param.re));
+                         });
 
 // The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 6 %.
 TEST(Jeffery, PeriodDoesNotDependOnTheTimeStep) {
