@@ -168,6 +168,12 @@ int runEnsemble(const EnsembleOptions& options) {
       args.push_back("--set");
       args.push_back(o);
     }
+    if (options.checkpointEvery > 0.0) {
+      char every[32];
+      std::snprintf(every, sizeof every, "%.17g", options.checkpointEvery);
+      args.push_back("--checkpoint-every");
+      args.push_back(every);
+    }
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);

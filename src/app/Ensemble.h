@@ -16,6 +16,7 @@ struct EnsembleOptions {
   int threads = 0;       // per run; 0: the cores shared between the jobs
   long seed0 = -1;       // -1: the scene's seed
   std::string outputDir; // default out/<scene name>_ensemble
+  double checkpointEvery = 0.0;  // > 0: each run writes its checkpoint this often (resume it by hand)
 };
 
 // Exit code: 0 when every run and the merge succeeded, 1 otherwise (the merge of the

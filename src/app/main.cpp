@@ -27,7 +27,7 @@ const char* kUsage =
     "       fibermps resume DIR [--threads T] [--quiet]\n"
     "       fibermps check SCENE.json [--set path=value ...] [--print-scene]\n"
     "       fibermps ensemble SCENE.json --runs N [--jobs J] [--threads T] [--seed0 S] [--out DIR]\n"
-    "                [--set ...]\n"
+    "                [--set ...] [--checkpoint-every T]\n"
     "       fibermps merge RUN_DIR... [--out FILE]\n"
     "       fibermps fit-ci RESULT_DIR [--out FILE.svg]\n"
     "       fibermps --help | --version\n"
@@ -85,6 +85,15 @@ void printOutcome(const fibermps::RunSummary& summary, const std::string& output
 }
 
 // Whole number >= 1 for --threads; false when it is not one.
+// --checkpoint-every T: a time in simulated seconds > 0.
+bool parseCheckpointEvery(const std::string* value, double& every) {
+  char* end = nullptr;
+  const double t = value ? std::strtod(value->c_str(), &end) : 0.0;
+  if (!value || value->empty() || *end != '\0' || !(t > 0.0) || !std::isfinite(t)) return false;
+  every = t;
+  return true;
+}
+
 bool parseThreads(const std::string* value, int& threads) {
   char* end = nullptr;
   const long n = value ? std::strtol(value->c_str(), &end, 10) : 0;
@@ -180,6 +189,9 @@ int main(int argc, char** argv) {
       } else if (arg == "--out") {
         if (k + 1 >= args.size()) return usageError("--out needs a directory");
         e.outputDir = args[++k];
+      } else if (arg == "--checkpoint-every") {
+        if (!parseCheckpointEvery(k + 1 < args.size() ? &args[++k] : nullptr, e.checkpointEvery))
+          return usageError("--checkpoint-every needs a time in simulated seconds > 0, e.g. 0.01");
       } else if (arg == "--set") {
         if (k + 1 >= args.size()) return usageError("--set needs path=value");
         e.overrides.push_back(args[++k]);
@@ -243,12 +255,8 @@ int main(int argc, char** argv) {
     } else if (arg == "--threads" && a.command == "run") {
       if (!parseThreads(value("--threads"), a.threads)) return usageError("--threads needs a whole number >= 1");
     } else if (arg == "--checkpoint-every" && a.command == "run") {
-      const std::string* v = value("--checkpoint-every");
-      char* end = nullptr;
-      const double t = v ? std::strtod(v->c_str(), &end) : 0.0;
-      if (!v || v->empty() || *end != '\0' || !(t > 0.0) || !std::isfinite(t))
+      if (!parseCheckpointEvery(value("--checkpoint-every"), a.checkpointEvery))
         return usageError("--checkpoint-every needs a time in simulated seconds > 0, e.g. 0.01");
-      a.checkpointEvery = t;
     } else if (arg == "--quiet" && a.command == "run") {
       a.quiet = true;
     } else if (arg == "--print-scene" && a.command == "check") {

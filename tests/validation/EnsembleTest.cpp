@@ -80,6 +80,16 @@ TEST_F(Ensemble, MergesTheSeedsCountsAndRepeatsASeed) {
   EXPECT_EQ(read(dir / "again" / "orientation.csv"), read(out / "seed_6" / "orientation.csv"));
 }
 
+// --checkpoint-every reaches every run: each seed's folder has its checkpoint.
+TEST_F(Ensemble, PassesCheckpointsToEveryRun) {
+  const fs::path out = dir / "ens";
+  ASSERT_EQ(run("ensemble " + scene.string() + " --runs 2 --jobs 2 --checkpoint-every 0.001 --out " + out.string(),
+                dir / "log"), 0)
+      << read(dir / "log");
+  for (int seed : {1, 2}) EXPECT_TRUE(fs::exists(out / ("seed_" + std::to_string(seed)) / "checkpoint.bin")) << seed;
+  EXPECT_EQ(run("ensemble " + scene.string() + " --runs 2 --checkpoint-every -1", dir / "log"), 2);
+}
+
 TEST_F(Ensemble, MergeNamesARunWithoutStatisticsAndMergesTheRest) {
   const fs::path out = dir / "ens";
   ASSERT_EQ(run("ensemble " + scene.string() + " --runs 2 --out " + out.string(), dir / "log"), 0) << read(dir / "log");
