@@ -470,9 +470,16 @@ int resumeRun(const RunOptions& options, RunSummary& summary) {
   } catch (const StateError& e) {
     return refuse(path + ": " + e.what());
   }
-  LoadedScene loaded = loadSceneText(sceneText);
+  std::vector<std::string> overrides;
+  if (options.endTime > 0.0) {
+    char end[48];
+    std::snprintf(end, sizeof end, "time.end=%.17g", options.endTime);
+    overrides.push_back(end);
+  }
+  LoadedScene loaded = loadSceneText(sceneText, overrides);
   if (!loaded.ok())
-    return refuse(path + ": its scene is not valid for this fibermps: " + loaded.errors.front().line());
+    return refuse(path + ": its scene is not valid for this fibermps" + (overrides.empty() ? "" : " with --end") +
+                  ": " + loaded.errors.front().line());
   const int code = runFrom(loaded, resumed, summary, &in);
   if (code == 2) summary.message = path + ": " + summary.message;
   return code;

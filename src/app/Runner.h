@@ -17,6 +17,8 @@ struct RunOptions {
   // Stop (status "interrupted", exit 1) once this many checkpoints are written, 0: never;
   // for tests and drivers that split a run into pieces.
   int stopAfterCheckpoints = 0;
+  // resume: a new time.end for the resumed run (0: the checkpoint's scene's).
+  double endTime = 0.0;
 };
 
 // The checkpoint a run in DIR writes.

@@ -24,7 +24,7 @@ constexpr int kExitInvalid = 2;
 const char* kUsage =
     "usage: fibermps run SCENE.json [--out DIR] [--set path=value ...] [--threads T] [--quiet]\n"
     "                [--checkpoint-every T]\n"
-    "       fibermps resume DIR [--threads T] [--quiet]\n"
+    "       fibermps resume DIR [--end T] [--threads T] [--quiet]\n"
     "       fibermps check SCENE.json [--set path=value ...] [--print-scene]\n"
     "       fibermps ensemble SCENE.json --runs N [--jobs J] [--threads T] [--seed0 S] [--out DIR]\n"
     "                [--set ...] [--checkpoint-every T]\n"
@@ -37,7 +37,7 @@ const char* kUsage =
     "  --checkpoint-every  write DIR/checkpoint.bin every T simulated seconds (and when\n"
     "          stopped by SIGINT or SIGTERM)\n"
     "  resume  continue the run in DIR from DIR/checkpoint.bin, with its scene and\n"
-    "          schedule, into the same folder\n"
+    "          schedule, into the same folder; --end T runs it on to time T instead\n"
     "  check   validate the scene and describe what would run; --print-scene prints the\n"
     "          scene with every default filled in\n"
     "  ensemble  run seeds S, S+1, ... (S: the scene's seed) J at a time (default: the\n"
@@ -84,16 +84,16 @@ void printOutcome(const fibermps::RunSummary& summary, const std::string& output
                outputDir.c_str());
 }
 
-// Whole number >= 1 for --threads; false when it is not one.
-// --checkpoint-every T: a time in simulated seconds > 0.
-bool parseCheckpointEvery(const std::string* value, double& every) {
+// A time in simulated seconds > 0 (--checkpoint-every, resume --end).
+bool parsePositiveTime(const std::string* value, double& time) {
   char* end = nullptr;
   const double t = value ? std::strtod(value->c_str(), &end) : 0.0;
   if (!value || value->empty() || *end != '\0' || !(t > 0.0) || !std::isfinite(t)) return false;
-  every = t;
+  time = t;
   return true;
 }
 
+// Whole number >= 1 for --threads; false when it is not one.
 bool parseThreads(const std::string* value, int& threads) {
   char* end = nullptr;
   const long n = value ? std::strtol(value->c_str(), &end, 10) : 0;
@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
         if (k + 1 >= args.size()) return usageError("--out needs a directory");
         e.outputDir = args[++k];
       } else if (arg == "--checkpoint-every") {
-        if (!parseCheckpointEvery(k + 1 < args.size() ? &args[++k] : nullptr, e.checkpointEvery))
+        if (!parsePositiveTime(k + 1 < args.size() ? &args[++k] : nullptr, e.checkpointEvery))
           return usageError("--checkpoint-every needs a time in simulated seconds > 0, e.g. 0.01");
       } else if (arg == "--set") {
         if (k + 1 >= args.size()) return usageError("--set needs path=value");
@@ -210,10 +210,14 @@ int main(int argc, char** argv) {
     std::string dir;
     int threads = 0;
     bool quiet = false;
+    double end = 0.0;
     for (std::size_t k = 1; k < args.size(); ++k) {
       if (args[k] == "--threads") {
         if (!parseThreads(k + 1 < args.size() ? &args[++k] : nullptr, threads))
           return usageError("--threads needs a whole number >= 1");
+      } else if (args[k] == "--end") {
+        if (!parsePositiveTime(k + 1 < args.size() ? &args[++k] : nullptr, end))
+          return usageError("--end needs a simulated time in seconds > 0, e.g. 0.3");
       } else if (args[k] == "--quiet") {
         quiet = true;
       } else if (!args[k].empty() && args[k][0] == '-') {
@@ -229,6 +233,7 @@ int main(int argc, char** argv) {
     RunOptions options;
     options.outputDir = dir;
     options.quiet = quiet;
+    options.endTime = end;
     RunSummary summary;
     const int code = resumeRun(options, summary);
     printOutcome(summary, dir, quiet, code);
@@ -255,7 +260,7 @@ int main(int argc, char** argv) {
     } else if (arg == "--threads" && a.command == "run") {
       if (!parseThreads(value("--threads"), a.threads)) return usageError("--threads needs a whole number >= 1");
     } else if (arg == "--checkpoint-every" && a.command == "run") {
-      if (!parseCheckpointEvery(value("--checkpoint-every"), a.checkpointEvery))
+      if (!parsePositiveTime(value("--checkpoint-every"), a.checkpointEvery))
         return usageError("--checkpoint-every needs a time in simulated seconds > 0, e.g. 0.01");
     } else if (arg == "--quiet" && a.command == "run") {
       a.quiet = true;

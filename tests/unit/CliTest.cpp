@@ -114,6 +114,11 @@ TEST_F(Cli, CheckpointAndResume) {
   EXPECT_EQ(run("resume " + out.string() + " --threads 1", log), 0) << read(log);
   EXPECT_NE(read(log).find("fibermps: ok"), std::string::npos) << read(log);
   EXPECT_NE(read(out / "summary.json").find("\"resumed_from\""), std::string::npos);
+  // --end runs it on past the scene's end: to 0.016 s, frames at 0.015 too.
+  EXPECT_EQ(run("resume " + out.string() + " --end 0.016 --threads 1 --quiet", log), 0) << read(log);
+  EXPECT_NE(read(out / "summary.json").find("\"simulated_time\": 0.016"), std::string::npos) << read(out / "summary.json");
+  EXPECT_TRUE(fs::exists(out / "frames" / "frame_000003.vtp"));
+  EXPECT_EQ(run("resume " + out.string() + " --end -1", log), 2);
   // A folder without a checkpoint: exit 2 and one line that names the file.
   EXPECT_EQ(run("resume " + dir.string(), log), 2);
   const std::string message = read(log);
