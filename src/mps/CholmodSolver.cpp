@@ -1,12 +1,10 @@
 // Sparse Cholesky with CHOLMOD (SuiteSparse), simplicial LL'. The pattern changes as
-// particles move, so the analysis is redone for every new matrix. It costs more than the
-// numeric factor (1.9 against 1.6 s over the T-bifurcation's first 0.08 s, one thread),
-// but the last step's order carried over by particle id (a newcomer after a known
-// neighbour; tried 2026-12-17) does not serve: 84 % of the factors it gave held over 1.1x
-// the entries of a fresh order's, and kept for up to 50 steps 3.7x (89 against 24 per
-// unknown). Asked again with the same matrix (the implicit viscosity solves one matrix
-// for two components and every Uzawa iteration of a step) it reuses the factor: one
-// comparison of the arrays instead.
+// particles move, so the analysis is redone for every new matrix: an order carried over
+// from the last step by particle id ages too fast to serve (a fresh order's factor has
+// far fewer entries within a few steps; the measurement is in the commit log). Asked
+// again with the same matrix (the implicit viscosity solves one matrix for two components
+// and every Uzawa iteration of a step) it reuses the factor: one comparison of the arrays
+// instead.
 // No residual is computed (a product with the matrix per solve, 3 % of a T-bifurcation
 // step): a factor that failed is reported by CHOLMOD, and a non-finite solution is caught
 // by the step's checks.
