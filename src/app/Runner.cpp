@@ -82,15 +82,18 @@ std::string describeScene(const LoadedScene& loaded) {
       << "with collision guard, output every " << s.output.every << " s (about "
       << static_cast<long>(std::ceil(s.solver.time.end / s.output.every - 1e-9)) + 1 << " frames).";
   const FiberSet& fibers = loaded.geometry.fibers;
-  if (!fibers.empty())
+  if (!fibers.empty()) {
     out << " Fibers: " << fibers.size() << " of " << s.fibers.particlesPerFiber << " particles ("
         << p.count(ParticleKind::Fiber) << " fiber particles, density " << fibers.density
-        << " kg/m^3), rigid in the implicit viscous solve, Jeffery rotation with r_e = "
-        << (std::isinf(fibers.equivalentAspectRatio) ? std::string("infinite (a line, lambda = 1)")
-                                                     : std::to_string(fibers.equivalentAspectRatio))
-        << ", rigid stage in Bullet against " << loaded.geometry.wallSlabs.size()
-        << " wall slabs (friction " << fibers.friction << ")"
-        << (s.jeffery.enabled ? "; Jeffery tracker writes jeffery.csv and jeffery.svg" : "") << ".";
+        << " kg/m^3), rigid in the implicit viscous solve, Jeffery rotation with r_e = ";
+    if (std::isinf(fibers.equivalentAspectRatio))
+      out << "infinite (a line, lambda = 1)";
+    else
+      out << fibers.equivalentAspectRatio;
+    out << ", rigid stage in Bullet against " << loaded.geometry.wallSlabs.size() << " wall slabs (friction "
+        << fibers.friction << ")" << (s.jeffery.enabled ? "; Jeffery tracker writes jeffery.csv and jeffery.svg" : "")
+        << ".";
+  }
   if (s.fibers.inflow.enabled)
     out << " Fibers enter with the resin: " << 100 * s.fibers.inflow.volumeFraction << " % of the inserted particles, "
         << s.fibers.inflow.orientation << (s.fibers.inflow.orientation == "fixed" ? " angle" : "") << " orientation.";

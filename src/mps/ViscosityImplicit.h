@@ -13,9 +13,9 @@
 // are v + omega x d of three unknowns per fiber, and the system is the Galerkin restriction
 // P^T A P of the mass-weighted one (still symmetric positive definite), so the resin
 // feels the fiber as a rigid body. The fiber's own turning is set after the step by
-// Jeffery's equation (rigid/FiberCoupler.h). Only the rotations couple x and y: a direct solver factors the one
-// matrix K of both layers and iterates on the rotations (ViscosityImplicitFibers.cpp); an
-// iterative one gets the whole matrix.
+// Jeffery's equation (rigid/FiberCoupler.h). Only the rotations couple x and y: a direct
+// solver factors the one matrix K of both layers and iterates on the rotations
+// (ViscosityImplicitFibers.cpp); an iterative one gets the whole matrix.
 #include <array>
 #include <vector>
 
