@@ -22,6 +22,13 @@ inline double shapeFactor(double equivalentAspectRatio) {
 struct JefferyRate {
   double a = 0.0, b = 0.0, c = 0.0;  // dphi/dt = a + b cos 2phi + c sin 2phi
   double at(double phi) const { return a + b * std::cos(2.0 * phi) + c * std::sin(2.0 * phi); }
+  // The turn from phi over dt in this flow, by one classical Runge-Kutta step: the rate
+  // changes by a factor of r_e^2 between alignment and a flip, and the rate at the step's start
+  // (Euler) made the period depend on the time step (3 % from Courant 0.2 to 0.6).
+  double turn(double phi, double dt) const {
+    const double k1 = at(phi), k2 = at(phi + 0.5 * dt * k1), k3 = at(phi + 0.5 * dt * k2), k4 = at(phi + dt * k3);
+    return dt * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+  }
 };
 
 inline JefferyRate jefferyRate(const Mat2& L, double lambda) {

@@ -7,18 +7,18 @@
 namespace fibermps {
 namespace {
 
-// The weighted sums of one fiber's fit, positions relative to its centre.
+// The sums of one fiber's fit, positions relative to its centre.
 struct Moments {
-  double w = 0.0;
+  double w = 0.0;  // the number of points
   Vec2 x = Vec2::Zero(), u = Vec2::Zero();
   Mat2 xx = Mat2::Zero(), ux = Mat2::Zero();
 
-  void add(double weight, const Vec2& position, const Vec2& velocity) {
-    w += weight;
-    x += weight * position;
-    u += weight * velocity;
-    xx.noalias() += weight * position * position.transpose();
-    ux.noalias() += weight * velocity * position.transpose();
+  void add(const Vec2& position, const Vec2& velocity) {
+    w += 1.0;
+    x += position;
+    u += velocity;
+    xx.noalias() += position * position.transpose();
+    ux.noalias() += velocity * position.transpose();
   }
   // L of the fit; false when the points do not span the plane.
   bool gradient(Mat2& L) const {
@@ -56,7 +56,7 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
   for (int i = 0; i < n; ++i)
     if (particles.fiberId[i] >= 0 && particles.fiberId[i] < count) members[next[particles.fiberId[i]]++] = i;
 
-  const double radius = kFitRadius * nb.kernel.l0, closest = 0.5 * nb.kernel.l0;
+  const double radius = kFitRadius * nb.kernel.l0, inner = kFitInner * nb.kernel.l0;
   out.assign(count, AmbientFlow{});
   std::vector<int> seen(n, -1);  // the fiber that last visited a particle
   int unfitted = 0;
@@ -77,7 +77,7 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
       if (!isMovable(particles.kind[k]) || particles.fiberId[k] == f) return true;
       const Vec2 x = nb.domain.minimumImage(particles.position[k] - fiber.centre);
       const double d = distanceToSegment(x, a, b);
-      if (d < radius) m.add(radius / std::max(d, closest) - 1.0, x, particles.velocity[k]);
+      if (d >= inner && d < radius) m.add(x, particles.velocity[k]);
       return true;
     };
     for (int s = start[f]; s < start[f + 1]; ++s) {

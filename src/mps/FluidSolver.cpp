@@ -47,10 +47,10 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
 std::vector<std::string> FluidSolver::stages() const {
   std::vector<std::string> names = {stage::kNeighbourSearch, stage::kPredictor,       stage::kNumberDensity,
                                     stage::kPressureAssemble, stage::kPressureSolve, stage::kCorrection};
-  if (findsFreeSurface_) names.insert(names.begin() + 3, stage::kFreeSurface);
+  if (fibers_) names.insert(names.begin() + 2, stage::kFiberFlow);
+  if (findsFreeSurface_) names.insert(names.begin() + (fibers_ ? 4 : 3), stage::kFreeSurface);
   if (hasGravity()) names.insert(names.begin() + 1, stage::kGravity);
   if (clearsFibers()) names.insert(names.begin() + 1, stage::kFiberClearance);
-  if (fibers_) names.push_back(stage::kFiberFlow);
   if (wallMotion_.any()) names.push_back(stage::kMovingWalls);
   if (emitter_) names.push_back(stage::kInflow);
   return names;
@@ -152,6 +152,10 @@ StepOutcome FluidSolver::step(double dt) {
       }
     }
   }
+  if (fibers_ && !fibers_->empty()) {  // the predictor's flow, before the correction's particle-scale noise
+    ScopedStageTimer t(timers_, stage::kFiberFlow);
+    fiberAmbientFlow(wide, particles_, *fibers_, fiberFlow_);
+  }
   {
     ScopedStageTimer t(timers_, stage::kNumberDensity);
     std::string problem;
@@ -197,10 +201,6 @@ StepOutcome FluidSolver::step(double dt) {
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);
       stokesPressure_.carryOver(particles_);
     }
-  }
-  if (fibers_ && !fibers_->empty()) {  // at r^{k+1}, before the inflow adds particles the list lacks
-    ScopedStageTimer t(timers_, stage::kFiberFlow);
-    fiberAmbientFlow(wide, particles_, *fibers_, fiberFlow_);
   }
   if (wallMotion_.any()) {
     ScopedStageTimer t(timers_, stage::kMovingWalls);

@@ -78,8 +78,8 @@ class FluidSolver {
   // The number density of every particle of state at its positions (a frame's: the
   // particles' own pnd is the last step's at r*, and 0 for particles inserted since).
   void numberDensityOf(const ParticleSet& state, std::vector<double>& pnd) const;
-  // The flow around each fiber at the end of the last step, for the rigid stage's Jeffery
-  // rotation (mps/FiberAmbientFlow.h); empty without fibers.
+  // The flow around each fiber in the last step's viscous predictor, for the rigid stage's
+  // Jeffery rotation (mps/FiberAmbientFlow.h); empty without fibers.
   const std::vector<AmbientFlow>& fiberFlow() const { return fiberFlow_; }
   void setFibers(const FiberSet* fibers) {
     fibers_ = fibers;

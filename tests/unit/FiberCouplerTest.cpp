@@ -119,7 +119,7 @@ TEST(FiberCoupler, TurnsByJefferysEquationInTheFlowAroundIt) {
     for (std::size_t i = 0; i < rig.particles.size(); ++i) rig.particles.position[i] += dt * shift;
     const double angle = rig.fibers.fibers[0].angle;
     coupler.apply(rig.particles, dt, {AmbientFlow{shear, true}});
-    const double expected = jefferyRate(shear, shapeFactor(re)).at(angle);
+    const double expected = jefferyRate(shear, shapeFactor(re)).turn(angle, dt) / dt;
     EXPECT_NEAR(rig.fibers.fibers[0].angularVelocity, expected, 1e-9 * 500) << "r_e " << re;
     EXPECT_NEAR((rig.fibers.fibers[0].velocity - shift).norm(), 0.0, 1e-9) << "r_e " << re;
   }

@@ -9,6 +9,8 @@
 namespace fibermps {
 namespace {
 
+double phi0Euler(const JefferyRate& rate, double phi0, double dt) { return phi0 + dt * rate.at(phi0); }
+
 TEST(Jeffery, ShapeFactorOfEllipsesAndOfALine) {
   EXPECT_DOUBLE_EQ(shapeFactor(1.0), 0.0);
   EXPECT_DOUBLE_EQ(shapeFactor(4.0), 15.0 / 17.0);
@@ -31,6 +33,29 @@ TEST(Jeffery, RateInSimpleShearIsJefferys) {
   Mat2 W;
   W << 0.0, -30.0, 30.0, 0.0;
   EXPECT_NEAR(jefferyRate(W, shapeFactor(4.0)).at(0.9), 30.0, 1e-12);
+}
+
+// One step's turn against Eq. 16 in simple shear, tan phi = tan theta / r with
+// theta' = -gdot r / (r^2 + 1): at r 4, a tenth of a strain a step, within 1e-6 rad
+// (measured 6e-8; the rate at the step's start misses by 2e-3 rad at 1.9 rad); steps ten
+// times shorter cut the error by at least 1e4 (a fourth-order method's local error).
+TEST(Jeffery, TurnOverAStepFollowsEquationSixteen) {
+  const double gdot = 500.0, r = 4.0;
+  Mat2 L;
+  L << 0.0, gdot, 0.0, 0.0;
+  const JefferyRate rate = jefferyRate(L, shapeFactor(r));
+  const auto exact = [&](double phi0, double dt) {
+    const double theta0 = std::atan2(r * std::sin(phi0), std::cos(phi0));
+    const double theta = theta0 - gdot * r / (r * r + 1) * dt;
+    return std::atan2(std::sin(theta), r * std::cos(theta));
+  };
+  for (double phi0 : {1.9, M_PI / 2, 0.4}) {
+    const double error = std::abs(phi0 + rate.turn(phi0, 2e-4) - exact(phi0, 2e-4));
+    const double finer = std::abs(phi0 + rate.turn(phi0, 2e-5) - exact(phi0, 2e-5));
+    EXPECT_LT(error, 1e-6) << "phi0 " << phi0;
+    EXPECT_LT(finer, 1e-4 * error + 1e-14) << "phi0 " << phi0;
+  }
+  EXPECT_GT(std::abs(phi0Euler(rate, 1.9, 2e-4) - exact(1.9, 2e-4)), 1e-3);
 }
 
 // Zhang et al.'s fit at the paper's L/d 4 and beyond; Cox's estimate past 50, where the two

@@ -80,15 +80,14 @@ TEST(Jeffery, InfiniteAspectRatioTurnsLikeALineAndNeverFlips) {
   for (std::size_t k = 0; k < o.time.size(); ++k)
     worst = std::max(worst, std::abs(o.angle[k] - std::atan2(1.0, kShear * o.time[k]) * 180 / M_PI));
   std::printf("line: largest error %.2f deg up to 0.05 s\n", worst);
-  EXPECT_LT(worst, 1.5);  // measured 1.34 deg
+  EXPECT_LT(worst, 1.0);  // measured 0.24 deg
   EXPECT_GT(*std::min_element(o.angle.begin(), o.angle.end()), 0.0);
   EXPECT_TRUE(o.flips.empty());
 }
 
 // One whole period (two flips) for r_e = 4 and 10 with 4 particles, and r_e = 10 with 10:
-// r_e from the period within 10 % of the scene's (a fiber turning like the lever model did,
-// r_e 0.57 N, or like a line, never, fails), and the first quarter period on Eq. 16 within
-// 2 deg RMS.
+// the period within 3 % of 2 pi (r_e + 1/r_e) / gamma_dot (measured -1.2, -1.4 and -2.0 %),
+// and the first quarter period on Eq. 16 within 2 deg RMS (0.22, 0.17, 0.22).
 struct OrbitCase {
   std::string scene;
   double re;
@@ -105,7 +104,7 @@ TEST_P(JefferyOrbit, PeriodAndFirstQuarterFollowJeffery) {
   const double fitted = effectiveAspectRatio(kShear, o.period()), rms = quarterRms(o, c.re);
   std::printf("r_e %.0f: period %.5f s against %.5f (%+.1f %%), r_e from it %.2f, first-quarter RMS %.2f deg\n", c.re,
               o.period(), periodOf(c.re), 100 * (o.period() / periodOf(c.re) - 1), fitted, rms);
-  EXPECT_NEAR(fitted / c.re, 1.0, 0.10);
+  EXPECT_NEAR(o.period() / periodOf(c.re), 1.0, 0.03);
   EXPECT_LT(rms, 2.0);
 }
 
@@ -117,7 +116,8 @@ INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit,
                                   std::to_string(static_cast<int>(info.param.re));
                          });
 
-// The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 6 %.
+// The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 2 %
+// (measured 3.95 and 3.88; 3 % apart when the step's turn took the rate at its start).
 TEST(Jeffery, PeriodDoesNotDependOnTheTimeStep) {
   double fitted[2];
   const char* courant[2] = {"time.courant=0.2", "time.courant=0.6"};
@@ -127,7 +127,7 @@ TEST(Jeffery, PeriodDoesNotDependOnTheTimeStep) {
     fitted[k] = effectiveAspectRatio(kShear, o.period());
   }
   std::printf("r_e %.2f at Courant 0.2, %.2f at 0.6\n", fitted[0], fitted[1]);
-  EXPECT_NEAR(fitted[1] / fitted[0], 1.0, 0.06);
+  EXPECT_NEAR(fitted[1] / fitted[0], 1.0, 0.02);
 }
 
 // A scene without fibers never builds the rigid stage; one with fibers lists it.
