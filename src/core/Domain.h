@@ -15,8 +15,13 @@ struct Domain {
 
   // The shortest vector from a point to another point displaced by d.
   Vec2 minimumImage(Vec2 d) const {
-    for (int a = 0; a < 2; ++a)
-      if (periodic[a]) d[a] -= length(a) * std::round(d[a] / length(a));
+    for (int a = 0; a < 2; ++a) {
+      if (!periodic[a]) continue;
+      // round() only where it is not 0: the same result, without a libm call for the
+      // pairs that do not cross the seam (nearly all).
+      const double periods = d[a] / length(a);
+      if (std::abs(periods) >= 0.5) d[a] -= length(a) * std::round(periods);
+    }
     return d;
   }
   // Brings a position back into [lo, hi) along periodic axes.
