@@ -37,6 +37,9 @@ class AutoSolver final : public LinearSolver {
                            bool sameMatrix) override {
     return pick(A).solveColumns(A, B, X, sameMatrix);
   }
+  void releaseMatrix() override {
+    if (iterative_) iterative_->releaseMatrix();
+  }
 
  private:
   // Whether a system of this size is factored, as far as the last decision knows.

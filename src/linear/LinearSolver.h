@@ -50,6 +50,9 @@ class LinearSolver {
     (void)unknowns;
     return name();
   }
+  // Drops the copy of the last matrix the solver keeps, once the caller is done with that
+  // matrix; what serves later matrices (amg's hierarchy) stays.
+  virtual void releaseMatrix() {}
   // Solves A x = b; x holds the initial guess on entry (iterative solvers use it).
   virtual SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                             Eigen::VectorXd& x) = 0;

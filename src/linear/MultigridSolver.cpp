@@ -126,6 +126,9 @@ class MultigridSolver final : public LinearSolver {
   SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     return solveOne(A, b, x, false);
   }
+  // The kept hierarchy does not refer to it: each V-cycle takes its finest operator from
+  // the solve's matrix.
+  void releaseMatrix() override { matrix_.reset(); }
 
  protected:
   SolveReport solveColumn(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
@@ -146,7 +149,10 @@ class MultigridSolver final : public LinearSolver {
       compressed.makeCompressed();
       return solveOne(compressed, b, x, false);
     }
-    if (!sameMatrix) matrix_ = std::make_unique<HypreMatrix>(A);
+    if (!sameMatrix) {  // the old copy goes first: two would be held at once at the peak
+      matrix_.reset();
+      matrix_ = std::make_unique<HypreMatrix>(A);
+    }
     const bool fresh = !hierarchy_ || hierarchyRows_ != A.rows() || !reuse_;
     if (fresh) buildHierarchy();
     report = runCg(b, x, fresh ? HYPRE_PtrToSolverFcn(HYPRE_BoomerAMGSetup) : HYPRE_PtrToSolverFcn(keepHierarchy));

@@ -192,6 +192,10 @@ StepOutcome FluidSolver::step(double dt) {
                          (report.ok ? std::string("solution is not finite") : report.message)};
     }
     scatterPressure(pressure_, settings_.pressure.clampNegative, particles_);
+    // The system is rebuilt every step: freed now, it is not held beside the predictor's.
+    pressureSolver_->releaseMatrix();
+    if (static_cast<std::size_t>(pressure_.matrix.nonZeros()) * (sizeof(double) + sizeof(int)) > kKeptBufferBytes)
+      pressure_.matrix = SparseMatrix();
   }
   {
     ScopedStageTimer t(timers_, stage::kCorrection);

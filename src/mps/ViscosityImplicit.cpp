@@ -21,10 +21,18 @@ ImplicitViscosityReport ImplicitViscosity::solve(ParticleSet& particles, const s
   return assembledFibers_ ? solveWithFibers(particles, extra) : solveFluid(particles, extra);
 }
 
+void ImplicitViscosity::releaseMatrices() {
+  solver_->releaseMatrix();
+  for (SparseMatrix* m : {&matrix_, &blocks_, &coupledMatrix_, &couplingX_, &couplingY_})
+    if (static_cast<std::size_t>(m->nonZeros()) * (sizeof(double) + sizeof(int)) > kKeptBufferBytes) *m = SparseMatrix();
+  matrixSolved_ = false;
+}
+
 ImplicitViscosityReport ImplicitViscosity::predict(ParticleSet& particles, const Neighbourhood& nb, double nu,
                                                    const Vec2& gravity, double dt) {
   assemble(particles, nb, nu, gravity, dt);
   const ImplicitViscosityReport report = solve(particles);
+  releaseMatrices();
   for (std::size_t i = 0; i < particles.size(); ++i)
     if (isMovable(particles.kind[i])) particles.position[i] += dt * particles.velocity[i];
   return report;

@@ -57,6 +57,9 @@ class ImplicitViscosity {
   // be empty now and fill later (fibers from the inflow): each assemble() looks again.
   // gravity: what the gravity stage added to the particles' velocities (mps/Gravity.h),
   // added here to the fibers' own momentum, which the stage does not see.
+  // Frees the assembled system's large matrices and the solver's copy, once the step's
+  // solves are done; the next assemble() builds them again.
+  void releaseMatrices();
   void setFibers(const FiberSet* fibers, double fluidDensity, const Vec2& gravity = Vec2::Zero()) {
     fibers_ = fibers;
     fluidDensity_ = fluidDensity;
