@@ -16,40 +16,38 @@ void StokesPressure::carryOver(const ParticleSet& p) {
 }
 
 void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb) {
-  // The predictor moves no particle, so the operators' coefficients hold for every
-  // iteration: found once, without the neighbour list's skin (support_ keeps the pairs).
-  // Counted first, then written in place: the pairs are the largest array of a step, and a
-  // gathering through per-thread rows would hold them twice.
+  // The predictor moves no particle, so the pairs within re hold for every iteration:
+  // found once, without the neighbour list's skin. Each keeps its index and weight (12
+  // bytes); the gradient coefficient is recomputed from the positions where it is used
+  // (keeping it too took 32 bytes a pair, the largest array of a step). Counted first,
+  // then written in place.
   const int n = static_cast<int>(p.size());
-  const double scale = Kernel::dim / nb.kernel.n0;
-  pairStart_.assign(static_cast<std::size_t>(n) + 1, 0);
+  support_.offset.assign(static_cast<std::size_t>(n) + 1, 0);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int count = 0;
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int, const Vec2&, double, double) { ++count; });
-    pairStart_[i + 1] = count;
+    support_.offset[i + 1] = count;
   }
-  for (int i = 0; i < n; ++i) pairStart_[i + 1] += pairStart_[i];
-  pairs_.resize(pairStart_[n]);
+  for (int i = 0; i < n; ++i) support_.offset[i + 1] += support_.offset[i];
+  support_.index.resize(support_.offset[n]);
+  weight_.resize(support_.offset[n]);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
-    int s = pairStart_[i];
-    forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double r2, double w) {
-      pairs_[s++] = {j, isMovable(p.kind[j]), w, Vec2((scale * w / r2) * r)};
+    int s = support_.offset[i];
+    forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2&, double, double w) {
+      support_.index[s] = j;
+      weight_[s++] = w;
     });
   }
-  support_.offset = pairStart_;
-  support_.index.resize(pairs_.size());
-  const int count = static_cast<int>(pairs_.size());
-#pragma omp parallel for schedule(static)
-  for (int s = 0; s < count; ++s) support_.index[s] = pairs_[s].j;
 }
 
-void StokesPressure::addMovableNeighbours(std::size_t i, double& sum, double& weight) const {
-  for (int s = pairStart_[i]; s < pairStart_[i + 1]; ++s) {
-    if (!pairs_[s].movable) continue;
-    sum += pairs_[s].w * q_[pairs_[s].j];
-    weight += pairs_[s].w;
+void StokesPressure::addMovableNeighbours(const ParticleSet& p, std::size_t i, double& sum, double& weight) const {
+  for (int s = support_.begin(static_cast<int>(i)); s < support_.end(static_cast<int>(i)); ++s) {
+    const int j = support_.index[s];
+    if (!isMovable(p.kind[j])) continue;
+    sum += weight_[s] * q_[j];
+    weight += weight_[s];
   }
 }
 
@@ -59,7 +57,7 @@ void StokesPressure::extendToWalls(const ParticleSet& p) {
   for (int i = 0; i < n; ++i) {
     if (isMovable(p.kind[i])) continue;
     double sum = 0.0, weight = 0.0;
-    addMovableNeighbours(i, sum, weight);
+    addMovableNeighbours(p, i, sum, weight);
     q_[i] = weight > 0.0 ? sum / weight : 0.0;
   }
 }
@@ -71,11 +69,17 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   const int count = static_cast<int>(n);
   q_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) q_[i] = at(p, i);
-  startPosition_ = p.position;
   force_.assign(n, Vec2::Zero());
   collectPairs(p, nb);
+  const Neighbourhood pairs{nb.position, support_, nb.kernel, nb.domain};
+  const double scale = Kernel::dim / nb.kernel.n0;
+  // Pair s of i, d/n0 w r / |r|^2: grad and div of Eq. 3 are sums of it times differences.
+  const auto coefficient = [&](int i, int s) {
+    const Vec2 r = pairs.displacement(i, support_.index[s]);
+    return Vec2((scale * weight_[s] / r.squaredNorm()) * r);
+  };
   // The viscous assembly visits the same pairs: over them it skips none of the skin's.
-  viscosity.assemble(p, Neighbourhood{nb.position, support_, nb.kernel, nb.domain}, nu, Vec2::Zero(), dt);
+  viscosity.assemble(p, pairs, nu, Vec2::Zero(), dt);
   // Q is solved on the movable particles and extended to the walls beside them; its
   // divergence sees every neighbour, so walls still hold the fluid.
   const auto solving = [&](std::size_t i) { return isMovable(p.kind[i]) && !p.freeSurface[i]; };
@@ -88,8 +92,8 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
     for (int i = 0; i < count; ++i) {
       if (!isMovable(p.kind[i])) continue;
       Vec2 gradient = Vec2::Zero();
-      for (int s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
-        gradient += (q_[pairs_[s].j] - q_[i]) * pairs_[s].g;
+      for (int s = support_.begin(i); s < support_.end(i); ++s)
+        gradient += (q_[support_.index[s]] - q_[i]) * coefficient(i, s);
       force_[i] = (-1.0 / density) * gradient;
     }
     report = viscosity.solve(p, &force_);
@@ -103,8 +107,8 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
         continue;
       }
       double divergence = 0.0;
-      for (int s = pairStart_[i]; s < pairStart_[i + 1]; ++s)
-        divergence += (p.velocity[pairs_[s].j] - p.velocity[i]).dot(pairs_[s].g);
+      for (int s = support_.begin(i); s < support_.end(i); ++s)
+        divergence += (p.velocity[support_.index[s]] - p.velocity[i]).dot(coefficient(i, s));
       q_[i] -= step * divergence;
     }
     average_ = q_;
@@ -112,14 +116,20 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
     for (int i = 0; i < count; ++i) {
       if (!solving(i)) continue;
       double sum = q_[i], weight = 1.0;
-      addMovableNeighbours(i, sum, weight);
+      addMovableNeighbours(p, i, sum, weight);
       average_[i] = sum / weight;
     }
     q_.swap(average_);
   }
   report.iterations = iterations;
+  // Rebuilt in every step: freed now, they are not held beside the pressure step's arrays.
+  viscosity.releaseMatrices();
+  releaseIfLarge(support_.index);
+  releaseIfLarge(weight_);
+  releaseIfLarge(force_);
+  releaseIfLarge(average_);
   for (std::size_t i = 0; i < n; ++i)
-    if (isMovable(p.kind[i])) p.position[i] = startPosition_[i] + dt * p.velocity[i];
+    if (isMovable(p.kind[i])) p.position[i] += dt * p.velocity[i];
   for (std::size_t i = 0; i < n; ++i) {
     const int id = p.id[i];
     if (id >= static_cast<int>(byId_.size())) byId_.resize(id + 1, 0.0);

@@ -65,21 +65,14 @@ class StokesPressure {
   StokesPressureSettings settings_;
   std::vector<double> byId_;
   std::vector<double> q_, average_;
-  std::vector<Vec2> force_, startPosition_;
-  struct Pair {
-    int j;
-    bool movable;
-    double w;
-    Vec2 g;  // d/n0 w r / |r|^2: grad and div of Eq. 3 are sums of g times differences
-  };
-  GatheredRows<Pair> pairs_;              // within re, grouped by particle
-  std::vector<int> pairStart_;            // pairs of i: [pairStart_[i], pairStart_[i + 1])
-  NeighbourList support_;                 // the pairs' j, for the viscous assembly
+  std::vector<Vec2> force_;
+  NeighbourList support_;      // the pairs within re, for the iterations and the viscous assembly
+  std::vector<double> weight_;  // w of each pair of support_
 
   void collectPairs(const ParticleSet& particles, const Neighbourhood& nb);
   void extendToWalls(const ParticleSet& particles);
   // Adds w_ij Q_j and w_ij over the movable neighbours j of i.
-  void addMovableNeighbours(std::size_t i, double& sum, double& weight) const;
+  void addMovableNeighbours(const ParticleSet& particles, std::size_t i, double& sum, double& weight) const;
 };
 
 }  // namespace fibermps
