@@ -5,6 +5,7 @@
 // same to the bit whatever the thread count.
 #include <vector>
 
+#include "core/Parallel.h"
 #include "linear/LinearSolver.h"
 
 namespace fibermps {
@@ -18,5 +19,10 @@ struct SparseAssemblyBuffers {
 
 void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatrix& out,
                     SparseAssemblyBuffers& buffers);
+
+// releaseIfLarge (core/Parallel.h) for a matrix that is assembled again before its next use.
+inline void releaseIfLarge(SparseMatrix& m) {
+  if (static_cast<std::size_t>(m.nonZeros()) * (sizeof(double) + sizeof(int)) > kKeptBufferBytes) m = SparseMatrix();
+}
 
 }  // namespace fibermps

@@ -45,12 +45,15 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
 }
 
 std::vector<std::string> FluidSolver::stages() const {
-  std::vector<std::string> names = {stage::kNeighbourSearch, stage::kPredictor,       stage::kNumberDensity,
-                                    stage::kPressureAssemble, stage::kPressureSolve, stage::kCorrection};
-  if (fibers_) names.insert(names.begin() + 2, stage::kFiberFlow);
-  if (findsFreeSurface_) names.insert(names.begin() + (fibers_ ? 4 : 3), stage::kFreeSurface);
-  if (hasGravity()) names.insert(names.begin() + 1, stage::kGravity);
-  if (clearsFibers()) names.insert(names.begin() + 1, stage::kFiberClearance);
+  // In the order step() runs them.
+  std::vector<std::string> names = {stage::kNeighbourSearch};
+  if (clearsFibers()) names.push_back(stage::kFiberClearance);
+  if (hasGravity()) names.push_back(stage::kGravity);
+  names.push_back(stage::kPredictor);
+  if (fibers_) names.push_back(stage::kFiberFlow);
+  names.push_back(stage::kNumberDensity);
+  if (findsFreeSurface_) names.push_back(stage::kFreeSurface);
+  for (const char* name : {stage::kPressureAssemble, stage::kPressureSolve, stage::kCorrection}) names.push_back(name);
   if (wallMotion_.any()) names.push_back(stage::kMovingWalls);
   if (emitter_) names.push_back(stage::kInflow);
   return names;
@@ -194,8 +197,7 @@ StepOutcome FluidSolver::step(double dt) {
     scatterPressure(pressure_, settings_.pressure.clampNegative, particles_);
     // The system is rebuilt every step: freed now, it is not held beside the predictor's.
     pressureSolver_->releaseMatrix();
-    if (static_cast<std::size_t>(pressure_.matrix.nonZeros()) * (sizeof(double) + sizeof(int)) > kKeptBufferBytes)
-      pressure_.matrix = SparseMatrix();
+    releaseIfLarge(pressure_.matrix);
   }
   {
     ScopedStageTimer t(timers_, stage::kCorrection);

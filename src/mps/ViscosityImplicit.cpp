@@ -23,8 +23,7 @@ ImplicitViscosityReport ImplicitViscosity::solve(ParticleSet& particles, const s
 
 void ImplicitViscosity::releaseMatrices() {
   solver_->releaseMatrix();
-  for (SparseMatrix* m : {&matrix_, &blocks_, &coupledMatrix_, &couplingX_, &couplingY_})
-    if (static_cast<std::size_t>(m->nonZeros()) * (sizeof(double) + sizeof(int)) > kKeptBufferBytes) *m = SparseMatrix();
+  for (SparseMatrix* m : {&matrix_, &blocks_, &coupledMatrix_, &couplingX_, &couplingY_}) releaseIfLarge(*m);
   matrixSolved_ = false;
 }
 
