@@ -369,6 +369,7 @@ class RunLoop {
     summary_.viscosityMethods = solver_.methods().viscosity;
     summary_.maxPndDeviation = stats.maxPndDeviation;
     summary_.correctionsLimited = stats.correctionsLimited;
+    summary_.shiftsLimited = stats.shiftsLimited;
     summary_.fluidLost = stats.fluidLost;
     summary_.explicitViscositySteps = stats.explicitViscositySteps;
     summary_.implicitViscositySteps = stats.implicitViscositySteps;

@@ -18,6 +18,7 @@ Kernel makeKernel(double l0, double reOverL0) {
       if (w <= 0.0) continue;
       sumW += w;
       sumR2W += r * r * w;
+      k.smooth0 += k.smoothWeight(r);
       ++k.neighbours0;
     }
   }

@@ -34,6 +34,7 @@ struct RunSummary {
   long solverIterationsMax = 0;
   double maxPndDeviation = 0.0;  // max |n - n0| / n0 over interior movable particles
   long correctionsLimited = 0;   // pressure corrections cut to pressure.max_correction
+  long shiftsLimited = 0;        // particle shifts cut to their cap
   long fluidLost = 0;            // resin particles removed when they left the domain
   double peakMemoryMiB = 0.0;
   long framesWritten = 0;

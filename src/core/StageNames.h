@@ -12,6 +12,7 @@ inline constexpr const char* kFreeSurface = "free surface";
 inline constexpr const char* kPressureAssemble = "pressure assemble";
 inline constexpr const char* kPressureSolve = "pressure solve";
 inline constexpr const char* kCorrection = "correction";
+inline constexpr const char* kShifting = "shifting";
 inline constexpr const char* kFiberFlow = "fiber flow";
 inline constexpr const char* kMovingWalls = "moving walls";
 inline constexpr const char* kInflow = "inflow";

@@ -9,7 +9,7 @@
 namespace fibermps {
 
 // Bump when the state layout changes: an older file is then refused by name.
-constexpr std::uint32_t kCheckpointFormatVersion = 2;
+constexpr std::uint32_t kCheckpointFormatVersion = 3;
 
 // False when the file cannot be written (the previous one, if any, is untouched).
 bool writeCheckpointFile(const std::string& path, const std::string& payload);

@@ -7,6 +7,7 @@ add_library(fibermps_mps
   Gravity.cpp
   InflowEmitter.cpp
   Operators.cpp
+  ParticleShifting.cpp
   PressureCorrection.cpp
   PressurePoisson.cpp
   StabilityCheck.cpp

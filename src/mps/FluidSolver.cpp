@@ -54,6 +54,7 @@ std::vector<std::string> FluidSolver::stages() const {
   names.push_back(stage::kNumberDensity);
   if (findsFreeSurface_) names.push_back(stage::kFreeSurface);
   for (const char* name : {stage::kPressureAssemble, stage::kPressureSolve, stage::kCorrection}) names.push_back(name);
+  if (settings_.fluid.shifting > 0.0) names.push_back(stage::kShifting);
   if (wallMotion_.any()) names.push_back(stage::kMovingWalls);
   if (emitter_) names.push_back(stage::kInflow);
   return names;
@@ -207,6 +208,11 @@ StepOutcome FluidSolver::step(double dt) {
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);
       stokesPressure_.carryOver(particles_);
     }
+  }
+  if (settings_.fluid.shifting > 0.0) {
+    ScopedStageTimer t(timers_, stage::kShifting);
+    stats_.shiftsLimited +=
+        shiftParticles(particles_, wide, settings_.fluid.shifting, settings_.fluid.shiftingCap, dt, shifting_).limited;
   }
   if (wallMotion_.any()) {
     ScopedStageTimer t(timers_, stage::kMovingWalls);

@@ -17,6 +17,7 @@
 #include "mps/Settings.h"
 #include "mps/StokesPressure.h"
 #include "mps/ViscosityImplicit.h"
+#include "mps/ParticleShifting.h"
 #include "mps/WallMotion.h"
 
 namespace fibermps {
@@ -33,6 +34,7 @@ struct FluidStats {
   long viscosityIterationsTotal = 0;
   long fluidMovedOutOfFibers = 0;  // particle moves by the fiber clearance
   long correctionsLimited = 0;     // pressure corrections cut to pressure.max_correction
+  long shiftsLimited = 0;          // particle shifts cut to the cap
   std::size_t rigidFibersLastStep = 0;  // fibers the last implicit viscous solve held rigid
   long fluidLost = 0;              // resin particles removed when they left the domain
 };
@@ -117,6 +119,7 @@ class FluidSolver {
   std::vector<Vec2> scratch_;
   std::vector<int> neighbourCount_;
   std::vector<AmbientFlow> fiberFlow_;
+  ShiftingBuffers shifting_;
   StageTimers timers_;
   FluidStats stats_;
   SolverMethods methods_;

@@ -21,6 +21,10 @@ struct FluidSettings {
   // (see StokesPressure.h). 0 iterations: the plain implicit predictor.
   int stokesIterations = 0;
   double stokesRelaxation = 0.8;
+  // Particle shifting (mps/ParticleShifting.h): A of D = A re |u| dt, 0 off; and the
+  // largest shift in one step, in l0.
+  double shifting = 0.0;
+  double shiftingCap = 0.1;
   double kinematicViscosity() const { return viscosity / density; }
 };
 

@@ -37,6 +37,7 @@ std::string summaryToJson(const RunSummary& s) {
   j["pressure_methods"] = s.pressureMethods;
   j["pressure_iterations"] = {{"mean", s.solverIterationsMean}, {"max", s.solverIterationsMax}};
   j["pressure_corrections_limited"] = s.correctionsLimited;
+  j["shifts_limited"] = s.shiftsLimited;
   j["max_pnd_deviation"] = s.maxPndDeviation;
   j["frames_written"] = s.framesWritten;
   if (s.checkpointEvery > 0) {

@@ -29,3 +29,20 @@ TEST(Kernel, LatticeConstantsMatchHandValues) {
 }
 
 }  // namespace fibermps
+
+namespace fibermps {
+
+TEST(Kernel, SmoothWeightAndItsSlope) {
+  const Kernel k = makeKernel(1.0, 2.1);
+  EXPECT_DOUBLE_EQ(k.smoothWeight(0.0), 1.0);
+  EXPECT_DOUBLE_EQ(k.smoothWeight(2.1), 0.0);
+  const double s = 1.0 - 1.0 / 2.1;
+  EXPECT_NEAR(k.smoothWeight(1.0), s * s * s * s * (4.0 / 2.1 + 1.0), 1e-15);
+  for (double r : {0.3, 1.0, 1.7, 2.05}) {
+    const double h = 1e-6;
+    EXPECT_NEAR(k.smoothSlope(r), (k.smoothWeight(r + h) - k.smoothWeight(r - h)) / (2 * h), 1e-8) << "r = " << r;
+  }
+  EXPECT_NEAR(k.smooth0, 4 * k.smoothWeight(1.0) + 4 * k.smoothWeight(std::sqrt(2.0)) + 4 * k.smoothWeight(2.0), 1e-14);
+}
+
+}  // namespace fibermps

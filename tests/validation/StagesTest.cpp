@@ -60,6 +60,10 @@ TEST(Stages, EachSceneRunsOnlyWhatItNeeds) {
   EXPECT_FALSE(has(couette, "gravity"));
   EXPECT_FALSE(has(fibers, "gravity"));
   EXPECT_FALSE(has(mold, "gravity"));
+
+  EXPECT_TRUE(has(mold, "shifting"));  // only where fluid.shifting asks for it
+  EXPECT_FALSE(has(dam, "shifting"));
+  EXPECT_FALSE(has(couette, "shifting"));
 }
 
 // The summary lists the stages that ran, with their times: gravity among them only when

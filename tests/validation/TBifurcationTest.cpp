@@ -3,18 +3,18 @@
 // bottom wall near the paper's 0.04 s (section 4.2). The whole fill and the 12 areas'
 // histograms are a benchmark (tests/bench/TBifurcationBench.cpp).
 //
-// The bound is the issue's 15 %. The issue sets it for the median of 25 runs (-12.2 %,
-// bench_t_bifurcation --areas); seed 1, the one run here, arrives at 0.0351 s (-12.2 %).
-// It was 20 % while seed 1 arrived at 0.0344 s (-14 %), too close to 15 % for a bound
-// that rounding must not cross; since the pressure stopped turning fibers seeds 1-4
-// arrive at 0.0351, 0.0358, 0.0360, 0.0355 s (before: 0.0344, 0.0351, 0.0363, 0.0354 s).
-// The front runs ahead of the paper's because the resin behind it is short of particles
-// over its last few millimetres (a known defect: those particles count as free surface,
-// so no pressure pulls them together).
+// The bound is the issue's 15 %. The median of 25 runs arrives at 0.0363 s (-9.2 %,
+// bench_t_bifurcation --areas), seed 1, the one run here, at 0.0355 s (-11 %); without
+// the scene's particle shifting they arrived at 0.0350 and 0.0351 s. The front still runs
+// ahead of the paper's because the resin behind it is a few per cent short of particles
+// (TBifurcation.DISABLED_ResinBehindTheFrontIsDense counts them).
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
+#include "app/Simulation.h"
+#include "mps/TimeStep.h"
+#include "support/FrontDensity.h"
 #include "support/RunScene.h"
 
 namespace fibermps {
@@ -31,6 +31,35 @@ TEST(TBifurcation, FrontReachesTheBottomWallNearThePapersTime) {
   EXPECT_NEAR(frontAtBottom, 0.04, 0.15 * 0.04);
   EXPECT_LT(s.fullAt, 0.0);  // far from full yet
   EXPECT_GT(s.fibers, 20u);
+}
+
+// The resin 1-4 mm behind the front, counted as the front crosses x = 8, 10, 12 and 14 mm
+// of the inlet (support/FrontDensity.h), against issue 28's bound: within 5 % of dense
+// resin. Disabled because it misses: with the scene's particle shifting 100.0, 96.7, 93.3
+// and 97.1 %; without it 94.6, 94.2, 92.5 and 93.3 %. Run it with
+// --gtest_also_run_disabled_tests.
+TEST(TBifurcation, DISABLED_ResinBehindTheFrontIsDense) {
+  LoadedScene scene = loadSceneFile(testing::sceneFile("t_bifurcation.json"), {"time.end=0.04"});
+  ASSERT_TRUE(scene.ok());
+  const double l0 = scene.scene.spacing;
+  Simulation simulation(scene);
+  ParticleSet& p = scene.geometry.particles;
+  const std::vector<double> marks = {8e-3, 10e-3, 12e-3, 14e-3};
+  std::size_t next = 0;
+  double time = 0.0;
+  while (next < marks.size() && time < 0.04) {
+    const double dt = chooseTimeStep(p, simulation.fluid().kernel(), scene.scene.solver).dt;
+    const StepOutcome outcome = simulation.step(dt);
+    ASSERT_TRUE(outcome.ok) << outcome.message;
+    time += dt;
+    const testing::FrontDensity d = testing::frontDensity(p, l0, -2.5e-3, 2.5e-3, 15e-3);
+    if (d.front < marks[next]) continue;
+    std::printf("t-bifurcation: front at %.2f mm (t = %.4f s): %ld particles 1-4 mm behind it, dense %ld (%.1f %%)\n",
+                1e3 * d.front, time, d.counted, d.dense, 100 * d.ratio());
+    EXPECT_NEAR(d.ratio(), 1.0, 0.05) << "front at " << d.front;
+    ++next;
+  }
+  EXPECT_EQ(next, marks.size()) << "the front did not reach x = 14 mm by 0.04 s";
 }
 
 }  // namespace fibermps
