@@ -1,5 +1,7 @@
 #include "mps/FiberAmbientFlow.h"
 
+#include <algorithm>
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -56,7 +58,8 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
   for (int i = 0; i < n; ++i)
     if (particles.fiberId[i] >= 0 && particles.fiberId[i] < count) members[next[particles.fiberId[i]]++] = i;
 
-  const double radius = kFitRadius * nb.kernel.l0, inner = kFitInner * nb.kernel.l0;
+  const double l0 = nb.kernel.l0, inner = kFitInner * l0;
+  std::vector<int> queue;
   out.assign(count, AmbientFlow{});
   std::vector<int> seen(n, -1);  // the fiber that last visited a particle
   int unfitted = 0;
@@ -69,23 +72,24 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
     // The axis at the particles' provisional positions, relative to the centre at r^k.
     const Vec2 a = nb.domain.minimumImage(particles.position[members[start[f]]] - fiber.centre);
     const Vec2 b = nb.domain.minimumImage(particles.position[members[start[f + 1] - 1]] - fiber.centre);
+    const double radius = std::max(kFitRadius, double(start[f + 1] - start[f])) * l0;  // fiber length N l0
     Moments m;
-    // Adds particle k to the fit if it belongs there; false if it was already visited.
-    const auto visit = [&](int k) {
-      if (seen[k] == f) return false;
-      seen[k] = f;
-      if (!isMovable(particles.kind[k]) || particles.fiberId[k] == f) return true;
-      const Vec2 x = nb.domain.minimumImage(particles.position[k] - fiber.centre);
-      const double d = distanceToSegment(x, a, b);
-      if (d >= inner && d < radius) m.add(x, particles.velocity[k]);
-      return true;
-    };
-    for (int s = start[f]; s < start[f + 1]; ++s) {
-      const int i = members[s];
+    // A flood fill over the neighbour list from the fiber's particles, through the
+    // particles within the fit radius of its axis; the movable ones beyond kFitInner
+    // (other than the fiber's own) enter the fit.
+    queue.assign(members.begin() + start[f], members.begin() + start[f + 1]);
+    for (int i : queue) seen[i] = f;
+    for (std::size_t head = 0; head < queue.size(); ++head) {
+      const int i = queue[head];
       for (int p = nb.list.begin(i); p < nb.list.end(i); ++p) {
-        const int j = nb.list.index[p];
-        if (!visit(j)) continue;
-        for (int q = nb.list.begin(j); q < nb.list.end(j); ++q) visit(nb.list.index[q]);
+        const int k = nb.list.index[p];
+        if (seen[k] == f) continue;
+        seen[k] = f;
+        const Vec2 x = nb.domain.minimumImage(particles.position[k] - fiber.centre);
+        const double d = distanceToSegment(x, a, b);
+        if (d >= radius) continue;
+        queue.push_back(k);
+        if (isMovable(particles.kind[k]) && particles.fiberId[k] != f && d >= inner) m.add(x, particles.velocity[k]);
       }
     }
     out[f].fitted = m.gradient(out[f].gradient);

@@ -80,14 +80,14 @@ TEST(Jeffery, InfiniteAspectRatioTurnsLikeALineAndNeverFlips) {
   for (std::size_t k = 0; k < o.time.size(); ++k)
     worst = std::max(worst, std::abs(o.angle[k] - std::atan2(1.0, kShear * o.time[k]) * 180 / M_PI));
   std::printf("line: largest error %.2f deg up to 0.05 s\n", worst);
-  EXPECT_LT(worst, 1.0);  // measured 0.24 deg
+  EXPECT_LT(worst, 1.0);  // measured 0.14 deg
   EXPECT_GT(*std::min_element(o.angle.begin(), o.angle.end()), 0.0);
   EXPECT_TRUE(o.flips.empty());
 }
 
 // One whole period (two flips) for r_e = 4 and 10 with 4 particles, and r_e = 10 with 10:
-// the period within 3 % of 2 pi (r_e + 1/r_e) / gamma_dot (measured -1.2, -1.4 and -2.0 %),
-// and the first quarter period on Eq. 16 within 2 deg RMS (0.22, 0.17, 0.22).
+// the period within 3 % of 2 pi (r_e + 1/r_e) / gamma_dot (measured -0.7, -1.1 and -0.2 %),
+// and the first quarter period on Eq. 16 within 2 deg RMS (0.13, 0.09, 0.12).
 struct OrbitCase {
   std::string scene;
   double re;
@@ -117,7 +117,7 @@ INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit,
                          });
 
 // The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 2 %
-// (measured 3.95 and 3.88; 3 % apart when the step's turn took the rate at its start).
+// (measured 3.97 and 3.94; 3 % apart when the step's turn took the rate at its start).
 TEST(Jeffery, PeriodDoesNotDependOnTheTimeStep) {
   double fitted[2];
   const char* courant[2] = {"time.courant=0.2", "time.courant=0.6"};

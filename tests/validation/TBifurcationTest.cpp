@@ -3,8 +3,8 @@
 // bottom wall near the paper's 0.04 s (section 4.2). The whole fill and the 12 areas'
 // histograms are a benchmark (tests/bench/TBifurcationBench.cpp).
 //
-// The bound is the issue's 15 %. The median of 25 runs arrives at 0.0363 s (-9.2 %,
-// bench_t_bifurcation --areas), seed 1, the one run here, at 0.0355 s (-11 %); without
+// The bound is the issue's 15 %. The median of 25 runs arrives at 0.0362 s (-9.5 %,
+// bench_t_bifurcation --areas), seed 1, the one run here, at 0.0362 s (-9.5 %); without
 // the scene's particle shifting they arrived at 0.0350 and 0.0351 s. The front still runs
 // ahead of the paper's because the resin behind it is a few per cent short of particles
 // (TBifurcation.DISABLED_ResinBehindTheFrontIsDense counts them).
@@ -35,8 +35,8 @@ TEST(TBifurcation, FrontReachesTheBottomWallNearThePapersTime) {
 
 // The resin 1-4 mm behind the front, counted as the front crosses x = 8, 10, 12 and 14 mm
 // of the inlet (support/FrontDensity.h), against issue 28's bound: within 5 % of dense
-// resin. Disabled because it misses: with the scene's particle shifting 100.0, 96.7, 93.3
-// and 97.1 %; without it 94.6, 94.2, 92.5 and 93.3 %. Run it with
+// resin. Disabled because it misses: with the scene's particle shifting 99.2, 97.9, 97.1
+// and 94.6 %; without it 94.6, 94.2, 92.5 and 93.3 %. Run it with
 // --gtest_also_run_disabled_tests.
 TEST(TBifurcation, DISABLED_ResinBehindTheFrontIsDense) {
   LoadedScene scene = loadSceneFile(testing::sceneFile("t_bifurcation.json"), {"time.end=0.04"});
