@@ -59,41 +59,45 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
     if (particles.fiberId[i] >= 0 && particles.fiberId[i] < count) members[next[particles.fiberId[i]]++] = i;
 
   const double l0 = nb.kernel.l0, inner = kFitInner * l0;
-  std::vector<int> queue;
   out.assign(count, AmbientFlow{});
-  std::vector<int> seen(n, -1);  // the fiber that last visited a particle
   int unfitted = 0;
-  for (int f = 0; f < count; ++f) {
-    if (start[f] == start[f + 1]) {
-      ++unfitted;
-      continue;
-    }
-    const Fiber& fiber = fibers.fibers[f];
-    // The axis at the particles' provisional positions, relative to the centre at r^k.
-    const Vec2 a = nb.domain.minimumImage(particles.position[members[start[f]]] - fiber.centre);
-    const Vec2 b = nb.domain.minimumImage(particles.position[members[start[f + 1] - 1]] - fiber.centre);
-    const double radius = std::max(kFitRadius, double(start[f + 1] - start[f])) * l0;  // fiber length N l0
-    Moments m;
-    // A flood fill over the neighbour list from the fiber's particles, through the
-    // particles within the fit radius of its axis; the movable ones beyond kFitInner
-    // (other than the fiber's own) enter the fit.
-    queue.assign(members.begin() + start[f], members.begin() + start[f + 1]);
-    for (int i : queue) seen[i] = f;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const int i = queue[head];
-      for (int p = nb.list.begin(i); p < nb.list.end(i); ++p) {
-        const int k = nb.list.index[p];
-        if (seen[k] == f) continue;
-        seen[k] = f;
-        const Vec2 x = nb.domain.minimumImage(particles.position[k] - fiber.centre);
-        const double d = distanceToSegment(x, a, b);
-        if (d >= radius) continue;
-        queue.push_back(k);
-        if (isMovable(particles.kind[k]) && particles.fiberId[k] != f && d >= inner) m.add(x, particles.velocity[k]);
+#pragma omp parallel reduction(+ : unfitted)
+  {
+    std::vector<int> queue;
+    std::vector<int> seen(n, -1);  // the fiber that last visited a particle (this thread's)
+#pragma omp for schedule(dynamic, 4)
+    for (int f = 0; f < count; ++f) {
+      if (start[f] == start[f + 1]) {
+        ++unfitted;
+        continue;
       }
+      const Fiber& fiber = fibers.fibers[f];
+      // The axis at the particles' provisional positions, relative to the centre at r^k.
+      const Vec2 a = nb.domain.minimumImage(particles.position[members[start[f]]] - fiber.centre);
+      const Vec2 b = nb.domain.minimumImage(particles.position[members[start[f + 1] - 1]] - fiber.centre);
+      const double radius = std::max(kFitRadius, double(start[f + 1] - start[f])) * l0;  // fiber length N l0
+      Moments m;
+      // A flood fill over the neighbour list from the fiber's particles, through the
+      // particles within the fit radius of its axis; the movable ones beyond kFitInner
+      // (other than the fiber's own) enter the fit.
+      queue.assign(members.begin() + start[f], members.begin() + start[f + 1]);
+      for (int i : queue) seen[i] = f;
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const int i = queue[head];
+        for (int p = nb.list.begin(i); p < nb.list.end(i); ++p) {
+          const int k = nb.list.index[p];
+          if (seen[k] == f) continue;
+          seen[k] = f;
+          const Vec2 x = nb.domain.minimumImage(particles.position[k] - fiber.centre);
+          const double d = distanceToSegment(x, a, b);
+          if (d >= radius) continue;
+          queue.push_back(k);
+          if (isMovable(particles.kind[k]) && particles.fiberId[k] != f && d >= inner) m.add(x, particles.velocity[k]);
+        }
+      }
+      out[f].fitted = m.gradient(out[f].gradient);
+      if (!out[f].fitted) ++unfitted;
     }
-    out[f].fitted = m.gradient(out[f].gradient);
-    if (!out[f].fitted) ++unfitted;
   }
   return unfitted;
 }
