@@ -1,7 +1,5 @@
 #include "mps/FiberAmbientFlow.h"
 
-#include <algorithm>
-
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>

@@ -13,11 +13,11 @@
 #include "core/StageTimers.h"
 #include "core/StateStream.h"
 #include "linear/LinearSolver.h"
+#include "mps/ParticleShifting.h"
 #include "mps/PressurePoisson.h"
 #include "mps/Settings.h"
 #include "mps/StokesPressure.h"
 #include "mps/ViscosityImplicit.h"
-#include "mps/ParticleShifting.h"
 #include "mps/WallMotion.h"
 
 namespace fibermps {
