@@ -230,13 +230,15 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   copyBlock(blocks_, layer, fiberCount, 0, layer, couplingX_);
   copyBlock(blocks_, layer + fiberCount, fiberCount, 0, layer, couplingY_);
   copyBlock(blocks_, layer, fiberCount, layer, fiberCount, rotationMatrix_);
+  releaseIfLarge(blocks_);
   splitSolve_ = solver_->factors(matrix_);
   if (splitSolve_) {
     rotationFactor_.compute(rotationMatrix_);  // the Schur CG's preconditioner
   } else {
     // An iterative solver gains nothing from the split (each K solve would be a new
-    // iteration): it gets the whole matrix.
+    // iteration): it gets the whole matrix, and the blocks are not needed again.
     coupleBlocks(matrix_, couplingX_, couplingY_, rotationMatrix_, coupledMatrix_);
+    for (SparseMatrix* m : {&matrix_, &couplingX_, &couplingY_, &rotationMatrix_}) releaseIfLarge(*m);
   }
   // A rotation counts as settled when it changes the velocity at the fiber's ends by less
   // than a part in kRotationTolerance of the fastest velocity in the solve.
