@@ -63,6 +63,20 @@ double quarterRms(const Orbit& o, double r) {
   return std::sqrt(sum / std::max(count, 1L));
 }
 
+// RMS against Eq. 16 continued through its flips, from 0 to the second flip (one whole
+// period from 90 degrees): each error taken modulo 180 degrees, as the fiber's direction is.
+double wholePeriodRms(const Orbit& o, double r) {
+  double sum = 0.0;
+  long count = 0;
+  const double end = o.flips.size() >= 2 ? o.flips[1] : 0.0;
+  for (std::size_t k = 0; k < o.time.size() && o.time[k] <= end; ++k, ++count) {
+    const double theta = -kShear * r * o.time[k] / (r * r + 1) + M_PI / 2;
+    const double exact = std::atan2(std::sin(theta), r * std::cos(theta)) * 180 / M_PI;
+    sum += std::pow(std::remainder(o.angle[k] - exact, 180.0), 2);
+  }
+  return std::sqrt(sum / std::max(count, 1L));
+}
+
 }  // namespace
 
 TEST(Jeffery, EquationSixteenHelperMatchesTheTracker) {
@@ -102,8 +116,9 @@ TEST_P(JefferyOrbit, PeriodAndFirstQuarterFollowJeffery) {
                                      "fibers.equivalent_aspect_ratio=" + std::to_string(c.re)});
   ASSERT_GE(o.flips.size(), 2u) << "a whole period needs two flips";
   const double fitted = effectiveAspectRatio(kShear, o.period()), rms = quarterRms(o, c.re);
-  std::printf("r_e %.0f: period %.5f s against %.5f (%+.1f %%), r_e from it %.2f, first-quarter RMS %.2f deg\n", c.re,
-              o.period(), periodOf(c.re), 100 * (o.period() / periodOf(c.re) - 1), fitted, rms);
+  std::printf("r_e %.0f: period %.5f s against %.5f (%+.1f %%), r_e from it %.2f, first-quarter RMS %.2f deg, "
+              "whole-period %.2f deg (not asserted here)\n", c.re, o.period(), periodOf(c.re),
+              100 * (o.period() / periodOf(c.re) - 1), fitted, rms, wholePeriodRms(o, c.re));
   EXPECT_NEAR(o.period() / periodOf(c.re), 1.0, 0.03);
   EXPECT_LT(rms, 2.0);
 }
@@ -115,6 +130,20 @@ INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit,
                            return info.param.scene.substr(0, info.param.scene.find('.')) + "_re" +
                                   std::to_string(static_cast<int>(info.param.re));
                          });
+
+// Away from the walls (jeffery_ar4_wide: the channel 6 fiber lengths wide, twice the
+// paper's) the whole orbit of r_e 4 follows Eq. 16: RMS below 2 deg from 90 degrees through
+// both flips (measured 1.30; 1.20-1.51 at Courant 0.19-0.21), the period within 0.5 %
+// (+0.14 %; -0.16 to +0.30 % at Courant 0.19-0.21). In the paper's box, 3 fiber lengths wide, the walls shorten the period
+// by 0.6-1.1 % and the RMS is 2.1-2.4 deg; a period off by 0.6 % alone gives 2 deg.
+TEST(Jeffery, WholeOrbitFollowsEquationSixteenAwayFromTheWalls) {
+  const Orbit o = runOrbit("jeffery_ar4_wide.json", {});
+  ASSERT_GE(o.flips.size(), 2u) << "a whole period needs two flips";
+  const double rms = wholePeriodRms(o, 4);
+  std::printf("r_e 4, wide box: period %+.2f %%, whole-period RMS %.2f deg\n", 100 * (o.period() / periodOf(4) - 1), rms);
+  EXPECT_NEAR(o.period() / periodOf(4), 1.0, 0.005);
+  EXPECT_LT(rms, 2.0);
+}
 
 // The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 2 %
 // (measured 3.97 and 3.94; 3 % apart when the step's turn took the rate at its start).
