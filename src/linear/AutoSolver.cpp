@@ -40,6 +40,10 @@ class AutoSolver final : public LinearSolver {
   void releaseMatrix() override {
     if (iterative_) iterative_->releaseMatrix();
   }
+  void setTolerance(double tolerance) override {
+    options_.tolerance = tolerance;
+    if (iterative_) iterative_->setTolerance(tolerance);
+  }
 
  private:
   // Whether a system of this size is factored, as far as the last decision knows.

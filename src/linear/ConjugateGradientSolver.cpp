@@ -13,6 +13,7 @@ class ConjugateGradientSolver final : public LinearSolver {
     cg_.setMaxIterations(maxIterations);
   }
   const char* name() const override { return "cg"; }
+  void setTolerance(double tolerance) override { cg_.setTolerance(tolerance); }
   SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x) override {
     SolveReport report;
     cg_.compute(A);

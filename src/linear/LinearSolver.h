@@ -53,6 +53,9 @@ class LinearSolver {
   // Drops the copy of the last matrix the solver keeps, once the caller is done with that
   // matrix; what serves later matrices (amg's hierarchy) stays.
   virtual void releaseMatrix() {}
+  // The relative residual |b - Ax| / |b| the iterative methods stop at from the next solve
+  // on; a direct solve ignores it.
+  virtual void setTolerance(double tolerance) { (void)tolerance; }
   // Solves A x = b; x holds the initial guess on entry (iterative solvers use it).
   virtual SolveReport solve(const SparseMatrix& A, const Eigen::VectorXd& b,
                             Eigen::VectorXd& x) = 0;

@@ -129,6 +129,7 @@ class MultigridSolver final : public LinearSolver {
   // The kept hierarchy does not refer to it: each V-cycle takes its finest operator from
   // the solve's matrix.
   void releaseMatrix() override { matrix_.reset(); }
+  void setTolerance(double tolerance) override { tolerance_ = tolerance; }
 
  protected:
   SolveReport solveColumn(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,

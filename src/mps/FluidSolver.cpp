@@ -30,7 +30,7 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
                          const SolverSettings& settings)
     : particles_(particles), domain_(domain), kernel_(kernel), settings_(settings),
       implicitViscosity_({settings.fluid.viscositySolver, settings.pressure.tolerance, settings.pressure.maxIterations}),
-      stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation}),
+      stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation, settings.fluid.stokesTolerance}),
       wallMotion_(particles, settings.reciprocatingWalls) {
   pressureSolver_ = makeLinearSolver({settings.pressure.solver, settings.pressure.tolerance, settings.pressure.maxIterations});
   // The list is built at r^k and reused at r*: the skin covers what two particles can

@@ -21,6 +21,9 @@ struct FluidSettings {
   // (see StokesPressure.h). 0 iterations: the plain implicit predictor.
   int stokesIterations = 0;
   double stokesRelaxation = 0.8;
+  // Relative residual of the viscous solves before a step's last one, for the iterative
+  // solvers (the last one takes pressure.tolerance; see StokesPressure.h).
+  double stokesTolerance = 1e-6;
   // Particle shifting (mps/ParticleShifting.h): A of D = A re |u| dt, 0 off; and the
   // largest shift in one step, in l0.
   double shifting = 0.0;

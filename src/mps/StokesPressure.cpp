@@ -96,6 +96,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
         gradient += (q_[support_.index[s]] - q_[i]) * coefficient(i, s);
       force_[i] = (-1.0 / density) * gradient;
     }
+    viscosity.loosen(m < settings_.iterations ? settings_.tolerance : 0.0);
     report = viscosity.solve(p, &force_);
     iterations += report.iterations;
     if (!report.ok || m == settings_.iterations) break;
@@ -121,6 +122,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
     }
     q_.swap(average_);
   }
+  viscosity.loosen(0.0);
   report.iterations = iterations;
   // Rebuilt in every step: freed now, they are not held beside the pressure step's arrays.
   viscosity.releaseMatrices();

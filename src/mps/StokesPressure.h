@@ -36,6 +36,10 @@ namespace fibermps {
 struct StokesPressureSettings {
   int iterations = 0;      // Uzawa updates per step (0: plain implicit predictor)
   double relaxation = 0.8; // omega; the update is omega * mu * div u
+  // Relative residual of the viscous solves before the last (iterative solvers; never
+  // below their own). Only the last solve's velocity leaves the step; the earlier ones
+  // feed Q's update, which the next iterations and steps correct (inexact Uzawa).
+  double tolerance = 1e-6;
 };
 
 class StokesPressure {

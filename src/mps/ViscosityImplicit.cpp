@@ -1,10 +1,15 @@
 #include "mps/ViscosityImplicit.h"
 
+#include <algorithm>
+
 #include "mps/NoSlip.h"
 
 namespace fibermps {
 
-ImplicitViscosity::ImplicitViscosity(const LinearSolverOptions& solver) : solver_(makeLinearSolver(solver)) {}
+ImplicitViscosity::ImplicitViscosity(const LinearSolverOptions& solver)
+    : solver_(makeLinearSolver(solver)), tolerance_(solver.tolerance) {}
+
+void ImplicitViscosity::loosen(double tolerance) { solver_->setTolerance(std::max(tolerance, tolerance_)); }
 
 void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourhood& nb, double nu,
                                  const Vec2& gravity, double dt) {

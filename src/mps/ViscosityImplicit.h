@@ -60,6 +60,9 @@ class ImplicitViscosity {
   // Frees the assembled system's large matrices and the solver's copy, once the step's
   // solves are done; the next assemble() builds them again.
   void releaseMatrices();
+  // The next solves stop at a relative residual of max(tolerance, the solver's own)
+  // (iterative methods); loosen(0) goes back to the solver's own.
+  void loosen(double tolerance);
   void setFibers(const FiberSet* fibers, double fluidDensity, const Vec2& gravity = Vec2::Zero()) {
     fibers_ = fibers;
     fluidDensity_ = fluidDensity;
@@ -84,6 +87,7 @@ class ImplicitViscosity {
   double dt_ = 0.0;
 
   std::unique_ptr<LinearSolver> solver_;
+  double tolerance_;  // the solver's own relative residual
   std::vector<int> unknownOf_, particleOf_;
   MatrixEntries triplets_;
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows

@@ -251,6 +251,7 @@ Scene readScene(const json& root, SceneErrors& errors, std::vector<SceneKey>* ke
   s.fluid.viscositySolver = solverChoice(fluid, "viscosity_solver", defaults.fluid.viscositySolver);
   s.fluid.stokesIterations = static_cast<int>(fluid.integer("stokes_iterations", defaults.fluid.stokesIterations, 0, 50));
   s.fluid.stokesRelaxation = fluid.number("stokes_relaxation", defaults.fluid.stokesRelaxation, Range::leftOpen(0.0, 2.0));
+  s.fluid.stokesTolerance = fluid.number("stokes_tolerance", defaults.fluid.stokesTolerance, Range::open(0.0, 1.0));
   s.fluid.shifting = fluid.number("shifting", defaults.fluid.shifting, Range::closed(0.0, 10.0));
   fluid.rejectUnknownKeys();
 

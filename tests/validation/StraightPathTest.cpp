@@ -9,8 +9,12 @@
 // The plain implicit step (no Stokes pressure) gives -28 %, 25 % and -80 %.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
+#include "linear/LinearSolver.h"
 #include "support/ChannelMetrics.h"
 #include "support/RunScene.h"
 
@@ -52,6 +56,35 @@ TEST(StraightPath, PoiseuilleProfileAndConvergence) {
 // minimum-pressure gradient the loose resin there slid along the walls as a plug in 2 of
 // 5 runs at Courant 0.19-0.21; with the corrected gradient the scene uses, 5 of 5 show
 // the pattern (the benchmark: docs/benchmarks.md).
+// With an iterative solver the viscous solves of a step's Uzawa iterations stop at
+// fluid.stokes_tolerance (1e-6), its last one at pressure.tolerance (1e-8). After 0.005 s
+// the velocity across the inlet is CHOLMOD's (exact solves) within 1e-5 of U: measured
+// 1.6e-6 (6e-9 with every solve at 1e-8; 2.7e-2 at 1e-4, where a warm-started solve stops
+// almost where it started and the Uzawa update sees a stale divergence).
+TEST(StraightPath, LooserUzawaSolvesKeepTheStep) {
+  if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
+  std::vector<std::vector<double>> profiles;
+  for (const char* solver : {"\"cholmod\"", "\"amg\""}) {
+    std::filesystem::path dir;
+    const RunSummary s = testing::runSceneFile(
+        testing::sceneFile("straight_path.json"),
+        {"time.end=0.005", "analysis.probes=[{\"name\": \"inlet\", \"line\": [[0, -4e-3], [5e-3, -4e-3]], \"window\": [0.005, 0.005]}]",
+         std::string("fluid.viscosity_solver=") + solver, std::string("pressure.solver=") + solver},
+        dir);
+    ASSERT_EQ(s.status, "ok") << s.message;
+    profiles.push_back(testing::readCsv(dir / "probe_inlet.csv").column("velocity_y"));
+    std::filesystem::remove_all(dir);
+  }
+  ASSERT_EQ(profiles[0].size(), 20u);
+  ASSERT_EQ(profiles[1].size(), profiles[0].size());
+  double worst = 0.0;
+  for (std::size_t k = 0; k < profiles[0].size(); ++k) worst = std::max(worst, std::abs(profiles[1][k] - profiles[0][k]));
+  const double U = 0.5;
+  std::printf("straight path at 0.005 s: amg with the Stokes tolerance against cholmod, largest difference %.2e of U\n",
+              worst / U);
+  EXPECT_LT(worst / U, 1e-5);
+}
+
 TEST(StraightPath, FountainFlowNearTheFront) {
   std::filesystem::path dir;
   const RunSummary s = testing::runSceneFile(testing::sceneFile("straight_path.json"), {}, dir);
