@@ -1,12 +1,11 @@
 // The straight path of paper 4.1 (scenes/straight_path.json, l0 = 0.25 mm, 200 Pa s,
 // 0.5 m/s, implicit viscosity with 4 Stokes-pressure iterations per step). The bounds are
 // the targets: a centre velocity within 2 % of 1.5 U, a profile L2 error below 3 %
-// and dP/dx within 5 % of 12 mu U / W^2; measured now -1.15 %, 1.20 % and -0.82 % (the
-// paper: -8.7 % at the centre); runs that differ only by round-off, the time-step sequence
-// or the iterations per step (1-12) give -1.53 to +0.51 %, 0.97-1.56 % and -3.7 to +2.1 %. Before the pressure correction was limited to 0.2 l0 per
-// step they were -1.04 %, 1.14 % and -3.35 %. The centre figure moved by about 0.5 % with
-// the time step then (-0.49 %, -1.04 %, -1.54 % at Courant 0.195, 0.2, 0.205).
-// The plain implicit step (no Stokes pressure) gives -28 %, 25 % and -80 %.
+// and dP/dx within 5 % of 12 mu U / W^2; measured now -0.26 %, 1.38 % and +1.4 % with the
+// scene's corrected pressure gradient (the paper: -8.7 % at the centre). Single runs
+// scatter: Courant 0.19-0.21 gives -3.20 to -0.26 %, 1.13-2.03 % and -4.4 to +1.4 %
+// (docs/benchmarks.md). The plain implicit step (no Stokes pressure) gives -28 %, 25 % and
+// -80 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
