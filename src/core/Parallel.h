@@ -65,6 +65,25 @@ struct DefaultInitAllocator : std::allocator<T> {
 template <class T>
 using GatheredRows = std::vector<T, DefaultInitAllocator<T>>;
 
+// Rows 0..n-1 produced in parallel as appendRows does, left in buffers.perThread: thread
+// t's rows follow thread t-1's, so the buffers in order hold what appendRows would append.
+// For a consumer that reads the buffers in place (assembleSparse), without the copy.
+template <class T, class Row>
+void produceRows(int n, RowBuffers<T>& buffers, Row&& row, std::size_t expected = 0) {
+  const int threads = threadCount();
+  buffers.perThread.resize(threads);
+  for (std::vector<T>& b : buffers.perThread) b.clear();  // a smaller team leaves some empty
+#pragma omp parallel num_threads(threads)
+  {
+    const int t = threadNumber(), team = teamSize();
+    const int lo = static_cast<int>(static_cast<long>(n) * t / team);
+    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
+    std::vector<T>& mine = buffers.perThread[t];
+    if (n > 0) mine.reserve(expected / static_cast<std::size_t>(n) * static_cast<std::size_t>(hi - lo) + 64);
+    for (int i = lo; i < hi; ++i) row(i, mine);
+  }
+}
+
 template <class T, class Allocator, class Row>
 void appendRows(int n, RowBuffers<T>& buffers, std::vector<T, Allocator>& out, std::vector<int>* rowEnd, Row&& row,
                 std::size_t expected = 0) {

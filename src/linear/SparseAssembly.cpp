@@ -4,12 +4,29 @@ namespace fibermps {
 
 void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatrix& out,
                     SparseAssemblyBuffers& b) {
-  // The entries in as many fixed blocks as threads asked for, whatever team OpenMP gives:
-  // the count and the scatter must see the same blocks.
+  // The entries in as many blocks as threads asked for.
   const int blocks = threadCount();
   const long m = static_cast<long>(entries.size());
+  std::vector<EntryRun> runs(blocks);
+  for (int t = 0; t < blocks; ++t) runs[t] = {entries.data() + m * t / blocks, m * (t + 1) / blocks - m * t / blocks};
+  assembleSparse(runs, rows, cols, out, b);
+}
+
+std::vector<EntryRun> entryRuns(const MatrixEntries& entries, const RowBuffers<MatrixEntry>& buffers) {
+  std::vector<EntryRun> runs{{entries.data(), static_cast<long>(entries.size())}};
+  for (const std::vector<MatrixEntry>& rowsOfThread : buffers.perThread)
+    runs.push_back({rowsOfThread.data(), static_cast<long>(rowsOfThread.size())});
+  return runs;
+}
+
+void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, SparseMatrix& out,
+                    SparseAssemblyBuffers& b) {
+  // Each run is a block that one thread counts and scatters, whatever team OpenMP gives:
+  // the count and the scatter must see the same blocks.
+  const int blocks = static_cast<int>(runs.size());
+  long m = 0;
+  for (const EntryRun& run : runs) m += run.size;
   const std::size_t stride = static_cast<std::size_t>(cols);
-  const auto blockBegin = [&](int t) { return m * t / blocks; };
   b.count.assign(stride * blocks, 0);
   b.start.resize(stride + 1);
   b.kept.resize(stride);
@@ -19,7 +36,8 @@ void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatr
 #pragma omp parallel
   for (int t = threadNumber(); t < blocks; t += teamSize()) {
     int* count = b.count.data() + stride * t;
-    for (long e = blockBegin(t); e < blockBegin(t + 1); ++e) ++count[entries[e].c];
+    const MatrixEntry* entries = runs[t].begin;
+    for (long e = 0; e < runs[t].size; ++e) ++count[entries[e].c];
   }
   // Column c's entries from block t follow those of the blocks before it: their order is
   // the entries' order.
@@ -36,7 +54,8 @@ void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatr
 #pragma omp parallel
   for (int t = threadNumber(); t < blocks; t += teamSize()) {
     int* next = b.count.data() + stride * t;
-    for (long e = blockBegin(t); e < blockBegin(t + 1); ++e) {
+    const MatrixEntry* entries = runs[t].begin;
+    for (long e = 0; e < runs[t].size; ++e) {
       const int p = next[entries[e].c]++;
       b.rows[p] = entries[e].r;
       b.values[p] = entries[e].v;

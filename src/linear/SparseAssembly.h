@@ -20,6 +20,18 @@ struct SparseAssemblyBuffers {
 void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatrix& out,
                     SparseAssemblyBuffers& buffers);
 
+// The same from entries held in several runs, read in order as if they were one vector
+// (the rows of produceRows in place, after some entries of the caller's own): the matrix
+// is the one their concatenation gives, to the bit.
+struct EntryRun {
+  const MatrixEntry* begin;
+  long size;
+};
+void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, SparseMatrix& out,
+                    SparseAssemblyBuffers& buffers);
+// The runs of entries followed by the rows of buffers.
+std::vector<EntryRun> entryRuns(const MatrixEntries& entries, const RowBuffers<MatrixEntry>& buffers);
+
 // releaseIfLarge (core/Parallel.h) for a matrix that is assembled again before its next use.
 inline void releaseIfLarge(SparseMatrix& m) {
   if (static_cast<std::size_t>(m.nonZeros()) * (sizeof(double) + sizeof(int)) > kKeptBufferBytes) m = SparseMatrix();

@@ -23,7 +23,7 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
   system.triplets.clear();
   system.rhs.resize(m);
   system.solution.resize(m);
-  appendRows(m, system.rowBuffers, system.triplets, nullptr, [&](int row, std::vector<MatrixEntry>& out) {
+  produceRows(m, system.rowBuffers, [&](int row, std::vector<MatrixEntry>& out) {
     const int i = system.particleOfUnknown[row];
     double diagonal = compressibilityDiagonal, divergenceSum = 0.0;
     // One pass: the Laplacian over the pressure carriers, the divergence (the model of
@@ -44,8 +44,8 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
                       (mixed ? density / dt * divergence : 0.0);
     system.solution[row] = particles.pressure[i];
   }, nb.list.index.size() + static_cast<std::size_t>(m));  // at most a neighbour each, and the diagonal
-  assembleSparse(system.triplets, m, m, system.matrix, system.assembly);
-  releaseIfLarge(system.triplets);
+  assembleSparse(entryRuns(system.triplets, system.rowBuffers), m, m, system.matrix, system.assembly);  // in place
+  for (std::vector<MatrixEntry>& rows : system.rowBuffers.perThread) releaseIfLarge(rows);
 }
 
 void scatterPressure(const PressureSystem& system, bool clampNegative, ParticleSet& particles) {

@@ -57,7 +57,7 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
   layerRhs_.resize(m, 2);
   layerSolution_.resize(m, 2);
   triplets_.clear();
-  appendRows(m, rowBuffers_, triplets_, nullptr, [&](int row, std::vector<MatrixEntry>& out) {
+  produceRows(m, rowBuffers_, [&](int row, std::vector<MatrixEntry>& out) {
     const int i = particleOf_[row];
     double diagonal = 1.0;
     Vec2 rhs = particles.velocity[i] + dt_ * gravity;
@@ -76,8 +76,8 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
     layerRhs_.row(row) = rhs.transpose();
     layerSolution_.row(row) = particles.velocity[i].transpose();
   }, nb.list.index.size() + static_cast<std::size_t>(m));  // at most a neighbour each, and the diagonal
-  assembleSparse(triplets_, m, m, matrix_, assembly_);
-  releaseIfLarge(triplets_);
+  assembleSparse(entryRuns(triplets_, rowBuffers_), m, m, matrix_, assembly_);  // the rows in place
+  for (std::vector<MatrixEntry>& rows : rowBuffers_.perThread) releaseIfLarge(rows);
 }
 
 ImplicitViscosityReport ImplicitViscosity::solveFluid(ParticleSet& particles, const std::vector<Vec2>* extra) {

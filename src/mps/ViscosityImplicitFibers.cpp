@@ -187,7 +187,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     }
   };
   fiberWallRight_.assign(n, {0.0, 0.0, 0.0});
-  appendRows(n, rowBuffers_, triplets_, nullptr, [&](int i, std::vector<MatrixEntry>& out) {
+  produceRows(n, rowBuffers_, [&](int i, std::vector<MatrixEntry>& out) {
     if (!isMovable(particles.kind[i])) return;
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double, double w) {
       const bool wall = !isMovable(particles.kind[j]);
@@ -221,11 +221,13 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     layerRhs_(fiberBase + f, 1) += fiberWallRight_[i][1];
     rotationRhs_[f] += fiberWallRight_[i][2];
   }
-  // All blocks as one matrix of layer + 2 fiberCount columns, assembled on both threads;
-  // the blocks are its column and row ranges. K's columns hold K's rows only: the stream
-  // writes Bx and By as (layer row, rotation column) and D in the rotations' columns.
-  assembleSparse(triplets_, layer + fiberCount, layer + 2 * fiberCount, blocks_, assembly_);
+  // All blocks as one matrix of layer + 2 fiberCount columns, assembled on both threads
+  // from the fibers' own terms and the threads' pair terms in place; the blocks are its
+  // column and row ranges. K's columns hold K's rows only: the stream writes Bx and By as
+  // (layer row, rotation column) and D in the rotations' columns.
+  assembleSparse(entryRuns(triplets_, rowBuffers_), layer + fiberCount, layer + 2 * fiberCount, blocks_, assembly_);
   releaseIfLarge(triplets_);
+  for (std::vector<MatrixEntry>& rows : rowBuffers_.perThread) releaseIfLarge(rows);
   copyBlock(blocks_, 0, layer, 0, layer, matrix_);
   copyBlock(blocks_, layer, fiberCount, 0, layer, couplingX_);
   copyBlock(blocks_, layer + fiberCount, fiberCount, 0, layer, couplingY_);

@@ -1,7 +1,9 @@
 // The parallel assembly gives setFromTriplets' matrix to the bit, on 1 and 2 threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <vector>
 
 #include "core/Parallel.h"
 #include "linear/SparseAssembly.h"
@@ -41,6 +43,55 @@ TEST(SparseAssembly, MatchesSetFromTripletsBitwiseOnAnyThreadCount) {
       EXPECT_TRUE(std::equal(expected.valuePtr(), expected.valuePtr() + expected.nonZeros(), assembled.valuePtr()))
           << threads << " threads";
     }
+  }
+  setThreadCount(threadsBefore);
+}
+
+// Entries held in runs (a caller's own, then produceRows' buffers in place) give the matrix
+// of their concatenation, to the bit, however they are split.
+TEST(SparseAssembly, RunsGiveTheMatrixOfTheirConcatenation) {
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> column(0, 499), offset(-20, 20);
+  std::normal_distribution<double> value(0.0, 10.0);
+  MatrixEntries entries;
+  for (int k = 0; k < 20000; ++k) {
+    const int c = column(rng);
+    entries.emplace_back(std::clamp(c + offset(rng), 0, 499), c, value(rng));
+  }
+  SparseMatrix whole;
+  SparseAssemblyBuffers buffers;
+  assembleSparse(entries, 500, 500, whole, buffers);
+  for (const std::vector<long>& cuts : {std::vector<long>{0, 0, 20000}, std::vector<long>{0, 7, 13000, 13000, 20000},
+                                         std::vector<long>{0, 19999, 20000}}) {
+    std::vector<EntryRun> runs;
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) runs.push_back({entries.data() + cuts[k], cuts[k + 1] - cuts[k]});
+    SparseMatrix split;
+    assembleSparse(runs, 500, 500, split, buffers);
+    ASSERT_EQ(split.nonZeros(), whole.nonZeros());
+    EXPECT_TRUE(std::equal(whole.outerIndexPtr(), whole.outerIndexPtr() + 501, split.outerIndexPtr()));
+    EXPECT_TRUE(std::equal(whole.innerIndexPtr(), whole.innerIndexPtr() + whole.nonZeros(), split.innerIndexPtr()));
+    EXPECT_TRUE(std::equal(whole.valuePtr(), whole.valuePtr() + whole.nonZeros(), split.valuePtr())) << runs.size() << " runs";
+  }
+}
+
+// produceRows leaves, in its buffers in order, what appendRows appends, on any thread count.
+TEST(SparseAssembly, ProducedRowsAreTheAppendedRows) {
+  const auto row = [](int i, std::vector<MatrixEntry>& out) {
+    for (int k = 0; k < i % 5; ++k) out.emplace_back(i, (i * 7 + k) % 300, 0.5 * i - k);
+  };
+  const int threadsBefore = threadCount();
+  for (int threads : {1, 2}) {
+    setThreadCount(threads);
+    RowBuffers<MatrixEntry> buffers;
+    MatrixEntries appended;
+    appendRows(1000, buffers, appended, nullptr, row);
+    produceRows(1000, buffers, row);
+    produceRows(1000, buffers, row);  // again: nothing of the first call remains
+    std::vector<MatrixEntry> produced;
+    for (const auto& b : buffers.perThread) produced.insert(produced.end(), b.begin(), b.end());
+    ASSERT_EQ(produced.size(), appended.size()) << threads << " threads";
+    for (std::size_t k = 0; k < produced.size(); ++k)
+      ASSERT_TRUE(produced[k].r == appended[k].r && produced[k].c == appended[k].c && produced[k].v == appended[k].v);
   }
   setThreadCount(threadsBefore);
 }
