@@ -10,6 +10,7 @@ add_library(fibermps_mps
   ParticleShifting.cpp
   PressureCorrection.cpp
   PressurePoisson.cpp
+  SurfacePressure.cpp
   StabilityCheck.cpp
   StokesPressure.cpp
   VelocityGradient.cpp

@@ -14,6 +14,7 @@
 #include "mps/Operators.h"
 #include "mps/PressureCorrection.h"
 #include "mps/StabilityCheck.h"
+#include "mps/SurfacePressure.h"
 #include "mps/TimeStep.h"
 #include "mps/ViscosityExplicit.h"
 
@@ -196,6 +197,8 @@ StepOutcome FluidSolver::step(double dt) {
                          (report.ok ? std::string("solution is not finite") : report.message)};
     }
     scatterPressure(pressure_, settings_.pressure.clampNegative, particles_);
+    if (settings_.pressure.surface == SurfacePressure::Extrapolated)
+      extrapolateSurfacePressure(particles_, nb, pressure_.unknownOfParticle);
     // The system is rebuilt every step: freed now, it is not held beside the predictor's.
     pressureSolver_->releaseMatrix();
     releaseIfLarge(pressure_.matrix);

@@ -1,5 +1,9 @@
 #include "mps/PressurePoisson.h"
 
+#include <cmath>
+
+#include "mps/SurfacePressure.h"
+
 namespace fibermps {
 
 void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& nb,
@@ -18,6 +22,7 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
   const double laplaceCoefficient = 2.0 * Kernel::dim / (k.lambda * k.n0);
   const double compressibilityDiagonal = settings.compressibility * density / (dt * dt);
   const bool mixed = settings.source == PressureSource::Mixed;
+  const bool extrapolated = settings.surface == SurfacePressure::Extrapolated;
   const std::vector<Vec2>& u = particles.velocity;
 
   system.triplets.clear();
@@ -31,7 +36,9 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double r2, double w) {
       if (mixed) divergenceSum += (u[j] - u[i]).dot(r) * w / r2;
       if (!particles.carriesPressure[j]) return;
-      const double a = laplaceCoefficient * w;
+      double a = laplaceCoefficient * w;
+      if (extrapolated && particles.freeSurface[j] && system.unknownOfParticle[j] < 0)
+        a *= surfacePairFactor(std::sqrt(r2), k.l0);
       diagonal += a;
       const int col = system.unknownOfParticle[j];
       if (col >= 0) out.emplace_back(row, col, -a);

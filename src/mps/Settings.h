@@ -36,6 +36,7 @@ enum class PressureSource { Mixed, NumberDensity };
 struct PressureSettings {
   LinearSolverKind solver = LinearSolverKind::Auto;
   PressureGradient gradient = PressureGradient::Minimum;
+  SurfacePressure surface = SurfacePressure::AtParticles;
   double tolerance = 1e-8;          // relative residual of the iterative solvers (cg, amg), both systems
   int maxIterations = 2000;
   double freeSurfaceBeta = 0.97;    // surface if n < beta n0 ...

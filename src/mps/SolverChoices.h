@@ -12,10 +12,14 @@ enum class ViscosityScheme { Auto, Explicit, Implicit };
 // or its consistent part through the correction matrix (exact for a linear pressure on
 // any arrangement) with the minimum-pressure repulsion kept (mps/PressureCorrection.h).
 enum class PressureGradient { Minimum, Corrected };
+// Where the free surface's P = 0 lies: at the surface particles (the paper's), or half a
+// spacing outside them, where the resin ends (mps/SurfacePressure.h).
+enum class SurfacePressure { AtParticles, Extrapolated };
 
 inline const char* nameOf(ViscosityScheme s) {
   return s == ViscosityScheme::Explicit ? "explicit" : s == ViscosityScheme::Implicit ? "implicit" : "auto";
 }
 inline const char* nameOf(PressureGradient g) { return g == PressureGradient::Corrected ? "corrected" : "minimum"; }
+inline const char* nameOf(SurfacePressure s) { return s == SurfacePressure::Extrapolated ? "extrapolated" : "particles"; }
 
 }  // namespace fibermps

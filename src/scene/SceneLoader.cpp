@@ -308,6 +308,9 @@ Scene readScene(const json& root, SceneErrors& errors, std::vector<SceneKey>* ke
   p.gradient = pressure.choiceOf<PressureGradient>(
       "gradient", defaults.pressure.gradient,
       {{"minimum", PressureGradient::Minimum}, {"corrected", PressureGradient::Corrected}});
+  p.surface = pressure.choiceOf<SurfacePressure>(
+      "surface", defaults.pressure.surface,
+      {{"particles", SurfacePressure::AtParticles}, {"extrapolated", SurfacePressure::Extrapolated}});
   p.tolerance = pressure.number("tolerance", defaults.pressure.tolerance, Range::open(0.0, 1.0));
   p.maxIterations = static_cast<int>(pressure.integer("max_iterations", defaults.pressure.maxIterations, 1, 1000000));
   p.freeSurfaceBeta = pressure.number("free_surface_beta", defaults.pressure.freeSurfaceBeta, Range::open(0.0, 1.0));

@@ -129,10 +129,11 @@ TEST(Hydrostatic, BottomPressureHoldsStepByStep) {
   std::printf("hydrostatic, step by step (%zu steps): bottom-row pressure within 5 %% of rho g depth in %.1f %%, "
               "within 3 %% in %.1f %%, mean %.3f, worst %.1f %%\n",
               ratios.size(), 100 * share(0.05), 100 * share(0.03), mean, 100 * worst);
-  // Corrected: 100 % within 3 %, mean 0.988, worst 2.8 %. Minimum: 14 % within 3 %,
-  // mean 1.021, worst 144 %.
+  // The scene's corrected gradient and extrapolated surface: 100 % within 3 %, mean 1.003,
+  // worst 4.3 %. With P = 0 at the surface particles: 100 %, mean 0.988 (it misses the
+  // head of half a spacing), worst 2.8 %. Minimum gradient: 14 %, mean 1.021, worst 144 %.
   EXPECT_GT(share(0.03), 0.95);
-  EXPECT_LT(std::abs(mean - 1.0), 0.02);
+  EXPECT_LT(std::abs(mean - 1.0), 0.01);
   EXPECT_LT(worst, 0.05);
 }
 
