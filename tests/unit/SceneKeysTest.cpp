@@ -109,7 +109,9 @@ TEST(SceneKeys, EveryKeyTheShippedScenesReadIsDocumentedWithTheLoadersDefaultAnd
       continue;
     }
     EXPECT_EQ(d->second.fallback, k.fallback) << k.path << ": the default in scenes/README.md";
-    if (d->second.hasAllowed) EXPECT_EQ(d->second.allowed, k.allowed) << k.path << ": the range in scenes/README.md";
+    if (d->second.hasAllowed) {
+      EXPECT_EQ(d->second.allowed, k.allowed) << k.path << ": the range in scenes/README.md";
+    }
   }
 }
 
