@@ -39,6 +39,7 @@ void releaseIfLarge(Vector& v) {
 template <class T>
 struct RowBuffers {
   std::vector<std::vector<T>> perThread;
+  std::vector<int> firstRow;  // buffer t holds rows firstRow[t] .. firstRow[t + 1] - 1
 };
 
 // An allocator whose vectors leave new elements default-initialised: appendRows sizes its
@@ -72,12 +73,14 @@ template <class T, class Row>
 void produceRows(int n, RowBuffers<T>& buffers, Row&& row, std::size_t expected = 0) {
   const int threads = threadCount();
   buffers.perThread.resize(threads);
-  for (std::vector<T>& b : buffers.perThread) b.clear();  // a smaller team leaves some empty
+  for (std::vector<T>& b : buffers.perThread) b.clear();
+  buffers.firstRow.assign(threads + 1, n);  // a smaller team leaves the last buffers empty
 #pragma omp parallel num_threads(threads)
   {
     const int t = threadNumber(), team = teamSize();
     const int lo = static_cast<int>(static_cast<long>(n) * t / team);
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
+    buffers.firstRow[t] = lo;
     std::vector<T>& mine = buffers.perThread[t];
     if (n > 0) mine.reserve(expected / static_cast<std::size_t>(n) * static_cast<std::size_t>(hi - lo) + 64);
     for (int i = lo; i < hi; ++i) row(i, mine);
@@ -87,38 +90,29 @@ void produceRows(int n, RowBuffers<T>& buffers, Row&& row, std::size_t expected 
 template <class T, class Allocator, class Row>
 void appendRows(int n, RowBuffers<T>& buffers, std::vector<T, Allocator>& out, std::vector<int>* rowEnd, Row&& row,
                 std::size_t expected = 0) {
-  const int threads = threadCount();
-  buffers.perThread.resize(threads);
-  std::vector<std::size_t> start(threads + 1, 0);
   const std::size_t base = out.size();
   if (rowEnd) {
     rowEnd->resize(static_cast<std::size_t>(n) + 1);
     (*rowEnd)[0] = static_cast<int>(base);
   }
-#pragma omp parallel num_threads(threads)
-  {
-    const int t = threadNumber(), team = teamSize();
-    const int lo = static_cast<int>(static_cast<long>(n) * t / team);
-    const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
+  produceRows(
+      n, buffers,
+      [&](int i, std::vector<T>& mine) {
+        row(i, mine);
+        if (rowEnd) (*rowEnd)[i + 1] = static_cast<int>(mine.size());  // within the buffer, for now
+      },
+      expected);
+  const int blocks = static_cast<int>(buffers.perThread.size());
+  std::vector<std::size_t> start(blocks + 1, base);
+  for (int t = 0; t < blocks; ++t) start[t + 1] = start[t] + buffers.perThread[t].size();
+  out.resize(start[blocks]);
+#pragma omp parallel num_threads(blocks)
+  for (int t = threadNumber(); t < blocks; t += teamSize()) {
     std::vector<T>& mine = buffers.perThread[t];
-    mine.clear();
-    if (n > 0) mine.reserve(expected / static_cast<std::size_t>(n) * static_cast<std::size_t>(hi - lo) + 64);
-    for (int i = lo; i < hi; ++i) {
-      row(i, mine);
-      if (rowEnd) (*rowEnd)[i + 1] = static_cast<int>(mine.size());
-    }
-    start[t + 1] = mine.size();
-#pragma omp barrier
-#pragma omp single
-    {
-      start[0] = base;
-      for (int k = 0; k < team; ++k) start[k + 1] += start[k];
-      out.resize(start[team]);
-    }
     std::copy(mine.begin(), mine.end(), out.begin() + static_cast<std::ptrdiff_t>(start[t]));
     releaseIfLarge(mine);
     if (rowEnd)
-      for (int i = lo; i < hi; ++i) (*rowEnd)[i + 1] += static_cast<int>(start[t]);
+      for (int i = buffers.firstRow[t]; i < buffers.firstRow[t + 1]; ++i) (*rowEnd)[i + 1] += static_cast<int>(start[t]);
   }
 }
 

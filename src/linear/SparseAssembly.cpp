@@ -12,11 +12,14 @@ void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatr
   assembleSparse(runs, rows, cols, out, b);
 }
 
-std::vector<EntryRun> entryRuns(const MatrixEntries& entries, const RowBuffers<MatrixEntry>& buffers) {
-  std::vector<EntryRun> runs{{entries.data(), static_cast<long>(entries.size())}};
-  for (const std::vector<MatrixEntry>& rowsOfThread : buffers.perThread)
+void assembleSparse(RowBuffers<MatrixEntry>& produced, int rows, int cols, SparseMatrix& out,
+                    SparseAssemblyBuffers& b, const MatrixEntries* before) {
+  std::vector<EntryRun> runs;
+  if (before) runs.push_back({before->data(), static_cast<long>(before->size())});
+  for (const std::vector<MatrixEntry>& rowsOfThread : produced.perThread)
     runs.push_back({rowsOfThread.data(), static_cast<long>(rowsOfThread.size())});
-  return runs;
+  assembleSparse(runs, rows, cols, out, b);
+  for (std::vector<MatrixEntry>& rowsOfThread : produced.perThread) releaseIfLarge(rowsOfThread);
 }
 
 void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, SparseMatrix& out,

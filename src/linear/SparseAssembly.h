@@ -20,17 +20,19 @@ struct SparseAssemblyBuffers {
 void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatrix& out,
                     SparseAssemblyBuffers& buffers);
 
-// The same from entries held in several runs, read in order as if they were one vector
-// (the rows of produceRows in place, after some entries of the caller's own): the matrix
-// is the one their concatenation gives, to the bit.
+// The same from entries held in several runs, read in order as if they were one vector:
+// the matrix is the one their concatenation gives, to the bit.
 struct EntryRun {
   const MatrixEntry* begin;
   long size;
 };
 void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, SparseMatrix& out,
                     SparseAssemblyBuffers& buffers);
-// The runs of entries followed by the rows of buffers.
-std::vector<EntryRun> entryRuns(const MatrixEntries& entries, const RowBuffers<MatrixEntry>& buffers);
+// The same from produceRows' rows read in place (after the caller's own entries `before`,
+// if any), without gathering them into one vector; the rows' large buffers are freed
+// after.
+void assembleSparse(RowBuffers<MatrixEntry>& produced, int rows, int cols, SparseMatrix& out,
+                    SparseAssemblyBuffers& buffers, const MatrixEntries* before = nullptr);
 
 // releaseIfLarge (core/Parallel.h) for a matrix that is assembled again before its next use.
 inline void releaseIfLarge(SparseMatrix& m) {

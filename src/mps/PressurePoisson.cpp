@@ -25,7 +25,6 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
   const bool extrapolated = settings.surface == SurfacePressure::Extrapolated;
   const std::vector<Vec2>& u = particles.velocity;
 
-  system.triplets.clear();
   system.rhs.resize(m);
   system.solution.resize(m);
   produceRows(m, system.rowBuffers, [&](int row, std::vector<MatrixEntry>& out) {
@@ -51,8 +50,7 @@ void assemblePressureSystem(const ParticleSet& particles, const Neighbourhood& n
                       (mixed ? density / dt * divergence : 0.0);
     system.solution[row] = particles.pressure[i];
   }, nb.list.index.size() + static_cast<std::size_t>(m));  // at most a neighbour each, and the diagonal
-  assembleSparse(entryRuns(system.triplets, system.rowBuffers), m, m, system.matrix, system.assembly);  // in place
-  for (std::vector<MatrixEntry>& rows : system.rowBuffers.perThread) releaseIfLarge(rows);
+  assembleSparse(system.rowBuffers, m, m, system.matrix, system.assembly);
 }
 
 void scatterPressure(const PressureSystem& system, bool clampNegative, ParticleSet& particles) {

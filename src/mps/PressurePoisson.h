@@ -27,7 +27,6 @@ struct PressureSystem {
   Eigen::VectorXd solution;              // initial guess on entry to the solve
   std::vector<int> particleOfUnknown;
   std::vector<int> unknownOfParticle;    // -1 for particles that are not unknowns
-  MatrixEntries triplets;
   SparseAssemblyBuffers assembly;
   RowBuffers<MatrixEntry> rowBuffers;  // the assembly's per-thread rows
 };

@@ -56,7 +56,6 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
   const double c = dt_ * nu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
   layerRhs_.resize(m, 2);
   layerSolution_.resize(m, 2);
-  triplets_.clear();
   produceRows(m, rowBuffers_, [&](int row, std::vector<MatrixEntry>& out) {
     const int i = particleOf_[row];
     double diagonal = 1.0;
@@ -76,8 +75,7 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
     layerRhs_.row(row) = rhs.transpose();
     layerSolution_.row(row) = particles.velocity[i].transpose();
   }, nb.list.index.size() + static_cast<std::size_t>(m));  // at most a neighbour each, and the diagonal
-  assembleSparse(entryRuns(triplets_, rowBuffers_), m, m, matrix_, assembly_);  // the rows in place
-  for (std::vector<MatrixEntry>& rows : rowBuffers_.perThread) releaseIfLarge(rows);
+  assembleSparse(rowBuffers_, m, m, matrix_, assembly_);
 }
 
 ImplicitViscosityReport ImplicitViscosity::solveFluid(ParticleSet& particles, const std::vector<Vec2>* extra) {

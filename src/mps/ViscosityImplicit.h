@@ -89,7 +89,7 @@ class ImplicitViscosity {
   std::unique_ptr<LinearSolver> solver_;
   double tolerance_;  // the solver's own relative residual
   std::vector<int> unknownOf_, particleOf_;
-  MatrixEntries triplets_;
+  MatrixEntries triplets_;  // with fibers: the mass terms, ahead of the pair rows
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
   SparseAssemblyBuffers assembly_;
   std::vector<std::array<double, 3>> fiberWallRight_;  // per fiber particle, see assembleWithFibers

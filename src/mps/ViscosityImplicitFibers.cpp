@@ -225,9 +225,8 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   // from the fibers' own terms and the threads' pair terms in place; the blocks are its
   // column and row ranges. K's columns hold K's rows only: the stream writes Bx and By as
   // (layer row, rotation column) and D in the rotations' columns.
-  assembleSparse(entryRuns(triplets_, rowBuffers_), layer + fiberCount, layer + 2 * fiberCount, blocks_, assembly_);
+  assembleSparse(rowBuffers_, layer + fiberCount, layer + 2 * fiberCount, blocks_, assembly_, &triplets_);
   releaseIfLarge(triplets_);
-  for (std::vector<MatrixEntry>& rows : rowBuffers_.perThread) releaseIfLarge(rows);
   copyBlock(blocks_, 0, layer, 0, layer, matrix_);
   copyBlock(blocks_, layer, fiberCount, 0, layer, couplingX_);
   copyBlock(blocks_, layer + fiberCount, fiberCount, 0, layer, couplingY_);
