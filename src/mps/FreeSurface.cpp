@@ -6,18 +6,22 @@
 
 namespace fibermps {
 
+NeighbourMoment neighbourMoment(const Neighbourhood& nb, int i) {
+  NeighbourMoment m;
+  forEachNeighbour(nb, i, AllNeighbours{}, [&](int, const Vec2& r, double, double w) {
+    m.moment += w * r;
+    m.weight += w;
+  });
+  return m;
+}
+
 namespace {
 
 // Distance from particle i to the weighted centre of its neighbours, in l0.
 double neighbourAsymmetry(const Neighbourhood& nb, int i) {
-  Vec2 moment = Vec2::Zero();
-  double weight = 0.0;
-  forEachNeighbour(nb, i, AllNeighbours{}, [&](int, const Vec2& r, double, double w) {
-    moment += w * r;
-    weight += w;
-  });
-  if (weight == 0.0) return std::numeric_limits<double>::infinity();
-  return moment.norm() / (weight * nb.kernel.l0);
+  const NeighbourMoment m = neighbourMoment(nb, i);
+  if (m.weight == 0.0) return std::numeric_limits<double>::infinity();
+  return m.moment.norm() / (m.weight * nb.kernel.l0);
 }
 
 }  // namespace

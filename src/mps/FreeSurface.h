@@ -29,6 +29,15 @@ struct SurfaceCriteria {
   double betaDepleted;  // below this x n0 a candidate is on the surface however its neighbours lie
 };
 
+// The weighted offsets of particle i's neighbours: moment = sum_j w_ij (x_j - x_i) and
+// weight = sum_j w_ij. Their centre lies moment / weight from i; at a free surface
+// -moment points out of the fluid.
+struct NeighbourMoment {
+  Vec2 moment = Vec2::Zero();
+  double weight = 0.0;
+};
+NeighbourMoment neighbourMoment(const Neighbourhood& nb, int i);
+
 // Marks particles.freeSurface; dummy walls are never on the surface.
 // Returns the number of surface particles.
 int detectFreeSurface(ParticleSet& particles, const Neighbourhood& nb,

@@ -3,19 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mps/FreeSurface.h"
+
 namespace fibermps {
 
 void extrapolateSurfacePressure(ParticleSet& particles, const Neighbourhood& nb,
                                 const std::vector<int>& unknownOfParticle) {
   const int n = static_cast<int>(particles.size());
-  const double l0 = nb.kernel.l0, delta = 0.5 * l0;
+  const double l0 = nb.kernel.l0, delta = kSurfaceOffset * l0;
   std::vector<double> extrapolated(n, 0.0);
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < n; ++j) {
     if (!particles.freeSurface[j] || !isMovable(particles.kind[j])) continue;
-    // Outward: away from the neighbours.
-    Vec2 normal = Vec2::Zero();
-    forEachNeighbour(nb, j, AllNeighbours{}, [&](int, const Vec2& r, double, double w) { normal -= w * r; });
+    Vec2 normal = -neighbourMoment(nb, j).moment;  // outward: away from the neighbours
     if (!(normal.squaredNorm() > 0.0)) continue;
     normal.normalize();
     double sum = 0.0, weight = 0.0;

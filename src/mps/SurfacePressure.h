@@ -17,9 +17,11 @@
 
 namespace fibermps {
 
+constexpr double kSurfaceOffset = 0.5;  // in l0: delta, from the surface particles to P = 0
+
 // The factor of the diagonal weight of unknown i's pair with surface particle j at
 // distance d.
-inline double surfacePairFactor(double d, double l0) { return d / (d + 0.5 * l0); }
+inline double surfacePairFactor(double d, double l0) { return d / (d + kSurfaceOffset * l0); }
 
 // The surface particles' pressure extrapolated from their unknown neighbours
 // (unknownOfParticle[k] >= 0), written to particles.pressure.
