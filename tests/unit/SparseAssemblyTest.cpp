@@ -10,19 +10,28 @@
 
 namespace fibermps {
 
-TEST(SparseAssembly, MatchesSetFromTripletsBitwiseOnAnyThreadCount) {
-  // Rows of a particle matrix: many duplicates of each entry, in no order, some columns
-  // empty, values of mixed magnitude so that the summation order shows in the bits.
+namespace {
+
+// Rows of a particle matrix: many duplicates of each entry, in no order, some columns
+// empty, values of mixed magnitude so that the summation order shows in the bits.
+MatrixEntries particleLikeEntries(int count, int rows, int cols) {
   std::mt19937 rng(11);
-  std::uniform_int_distribution<int> column(0, 1999), offset(-30, 30);
+  std::uniform_int_distribution<int> column(0, cols - 1), offset(-30, 30);
   std::lognormal_distribution<double> magnitude(0.0, 3.0);
   MatrixEntries entries;
-  for (int k = 0; k < 60000; ++k) {
+  for (int k = 0; k < count; ++k) {
     const int c = column(rng);
     if (c % 97 == 0) continue;
-    const int r = std::clamp(c + offset(rng), 0, 2999);
+    const int r = std::clamp(c + offset(rng), 0, rows - 1);
     entries.emplace_back(r, c, (k % 3 ? 1.0 : -1.0) * magnitude(rng));
   }
+  return entries;
+}
+
+}  // namespace
+
+TEST(SparseAssembly, MatchesSetFromTripletsBitwiseOnAnyThreadCount) {
+  const MatrixEntries entries = particleLikeEntries(60000, 3000, 2000);
   SparseMatrix expected(3000, 2000);
   expected.setFromTriplets(entries.begin(), entries.end());
   expected.makeCompressed();
@@ -50,19 +59,13 @@ TEST(SparseAssembly, MatchesSetFromTripletsBitwiseOnAnyThreadCount) {
 // Entries held in runs (a caller's own, then produceRows' buffers in place) give the matrix
 // of their concatenation, to the bit, however they are split.
 TEST(SparseAssembly, RunsGiveTheMatrixOfTheirConcatenation) {
-  std::mt19937 rng(5);
-  std::uniform_int_distribution<int> column(0, 499), offset(-20, 20);
-  std::normal_distribution<double> value(0.0, 10.0);
-  MatrixEntries entries;
-  for (int k = 0; k < 20000; ++k) {
-    const int c = column(rng);
-    entries.emplace_back(std::clamp(c + offset(rng), 0, 499), c, value(rng));
-  }
+  const MatrixEntries entries = particleLikeEntries(20000, 500, 500);
   SparseMatrix whole;
   SparseAssemblyBuffers buffers;
   assembleSparse(entries, 500, 500, whole, buffers);
-  for (const std::vector<long>& cuts : {std::vector<long>{0, 0, 20000}, std::vector<long>{0, 7, 13000, 13000, 20000},
-                                         std::vector<long>{0, 19999, 20000}}) {
+  const long m = static_cast<long>(entries.size());
+  for (const std::vector<long>& cuts :
+       {std::vector<long>{0, 0, m}, std::vector<long>{0, 7, 13000, 13000, m}, std::vector<long>{0, m - 1, m}}) {
     std::vector<EntryRun> runs;
     for (std::size_t k = 0; k + 1 < cuts.size(); ++k) runs.push_back({entries.data() + cuts[k], cuts[k + 1] - cuts[k]});
     SparseMatrix split;

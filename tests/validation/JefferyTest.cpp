@@ -55,26 +55,27 @@ Orbit runOrbit(const std::string& scene, const std::vector<std::string>& overrid
   return o;
 }
 
-double quarterRms(const Orbit& o, double r) {
+// RMS of the angle against Eq. 16 continued through its flips, over the samples from t = 0
+// while keep(k) holds: each error taken modulo 180 degrees, as the fiber's direction is.
+template <class Keep>
+double rmsOnEquationSixteen(const Orbit& o, double r, Keep keep) {
   double sum = 0.0;
   long count = 0;
-  for (std::size_t k = 0; k < o.time.size() && o.time[k] <= 0.25 * periodOf(r) && o.angle[k] >= 0; ++k, ++count)
-    sum += std::pow(o.angle[k] - jefferyDegrees(r, o.time[k]), 2);
-  return std::sqrt(sum / std::max(count, 1L));
-}
-
-// RMS against Eq. 16 continued through its flips, from 0 to the second flip (one whole
-// period from 90 degrees): each error taken modulo 180 degrees, as the fiber's direction is.
-double wholePeriodRms(const Orbit& o, double r) {
-  double sum = 0.0;
-  long count = 0;
-  const double end = o.flips.size() >= 2 ? o.flips[1] : 0.0;
-  for (std::size_t k = 0; k < o.time.size() && o.time[k] <= end; ++k, ++count) {
+  for (std::size_t k = 0; k < o.time.size() && keep(k); ++k, ++count) {
     const double theta = -kShear * r * o.time[k] / (r * r + 1) + M_PI / 2;
     const double exact = std::atan2(std::sin(theta), r * std::cos(theta)) * 180 / M_PI;
     sum += std::pow(std::remainder(o.angle[k] - exact, 180.0), 2);
   }
   return std::sqrt(sum / std::max(count, 1L));
+}
+// The first quarter period, from 90 degrees down to 0.
+double quarterRms(const Orbit& o, double r) {
+  return rmsOnEquationSixteen(o, r, [&](std::size_t k) { return o.time[k] <= 0.25 * periodOf(r) && o.angle[k] >= 0; });
+}
+// One whole period, from 90 degrees to the second flip.
+double wholePeriodRms(const Orbit& o, double r) {
+  const double end = o.flips.size() >= 2 ? o.flips[1] : 0.0;
+  return rmsOnEquationSixteen(o, r, [&](std::size_t k) { return o.time[k] <= end; });
 }
 
 }  // namespace
