@@ -40,6 +40,9 @@ class AutoSolver final : public LinearSolver {
   void releaseMatrix() override {
     if (iterative_) iterative_->releaseMatrix();
   }
+  void unknownsChanged() override {
+    if (iterative_) iterative_->unknownsChanged();
+  }
   void setTolerance(double tolerance) override {
     options_.tolerance = tolerance;
     if (iterative_) iterative_->setTolerance(tolerance);

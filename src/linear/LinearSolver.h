@@ -53,6 +53,10 @@ class LinearSolver {
   // Drops the copy of the last matrix the solver keeps, once the caller is done with that
   // matrix; what serves later matrices (amg's hierarchy) stays.
   virtual void releaseMatrix() {}
+  // The next system's unknowns are not those of the last one (other particles, or the same
+  // re-sorted): what the solver keeps of earlier matrices (amg's hierarchy) would serve
+  // the wrong rows, and is dropped.
+  virtual void unknownsChanged() {}
   // The relative residual |b - Ax| / |b| the iterative methods stop at from the next solve
   // on; a direct solve ignores it.
   virtual void setTolerance(double tolerance) { (void)tolerance; }

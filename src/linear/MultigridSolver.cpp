@@ -7,7 +7,8 @@
 // kReuseIterationGrowth times the iterations of the matrix it was built on, plus two: the
 // solve always runs the current matrix, and the V-cycle's finest smoothing uses it too,
 // only the coarse levels are old. A solve that fails on a kept hierarchy is redone on a
-// new one.
+// new one. A hierarchy is dropped when the caller says the unknowns changed
+// (unknownsChanged): the same number of rows may stand for other particles.
 //
 // hypre is built with MPI: each system is one process's (MPI_COMM_SELF). When no launcher
 // started MPI, this file initialises it for the process and finalises it at exit.
@@ -129,6 +130,7 @@ class MultigridSolver final : public LinearSolver {
   // The kept hierarchy does not refer to it: each V-cycle takes its finest operator from
   // the solve's matrix.
   void releaseMatrix() override { matrix_.reset(); }
+  void unknownsChanged() override { dropHierarchy(); }
   void setTolerance(double tolerance) override { tolerance_ = tolerance; }
 
  protected:

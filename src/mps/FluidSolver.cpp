@@ -183,6 +183,7 @@ StepOutcome FluidSolver::step(double dt) {
   {
     ScopedStageTimer t(timers_, stage::kPressureAssemble);
     assemblePressureSystem(particles_, nb, settings_.pressure, density, dt, pressure_);
+    pressureUnknowns_.update(particles_, pressure_.particleOfUnknown, *pressureSolver_);
   }
   {
     ScopedStageTimer t(timers_, stage::kPressureSolve);

@@ -17,6 +17,7 @@
 #include "mps/PressurePoisson.h"
 #include "mps/Settings.h"
 #include "mps/StokesPressure.h"
+#include "mps/UnknownSet.h"
 #include "mps/ViscosityImplicit.h"
 #include "mps/WallMotion.h"
 
@@ -101,6 +102,7 @@ class FluidSolver {
   Kernel kernel_;
   SolverSettings settings_;
   std::unique_ptr<LinearSolver> pressureSolver_;
+  UnknownSet pressureUnknowns_;  // the pressure system's particles, for its solver's kept setup
   ImplicitViscosity implicitViscosity_;
   const FiberSet* fibers_ = nullptr;  // none: a scene without fibers
   StokesPressure stokesPressure_;

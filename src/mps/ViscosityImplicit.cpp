@@ -20,6 +20,7 @@ void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourho
     assembleWithFibers(particles, nb, nu, gravity);
   else
     assembleFluid(particles, nb, nu, gravity);
+  unknowns_.update(particles, particleOf_, *solver_);
 }
 
 ImplicitViscosityReport ImplicitViscosity::solve(ParticleSet& particles, const std::vector<Vec2>* extra) {

@@ -27,6 +27,7 @@
 #include "core/ParticleSet.h"
 #include "linear/LinearSolver.h"
 #include "mps/Operators.h"
+#include "mps/UnknownSet.h"
 #include "linear/SparseAssembly.h"
 
 namespace fibermps {
@@ -89,6 +90,7 @@ class ImplicitViscosity {
   std::unique_ptr<LinearSolver> solver_;
   double tolerance_;  // the solver's own relative residual
   std::vector<int> unknownOf_, particleOf_;
+  UnknownSet unknowns_;  // particleOf_'s particles, for the solver's kept setup
   MatrixEntries triplets_;  // with fibers: the mass terms, ahead of the pair rows
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
   SparseAssemblyBuffers assembly_;

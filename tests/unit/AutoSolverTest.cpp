@@ -2,6 +2,9 @@
 // crossover, and that each pick solves it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "linear/LinearSolver.h"
 
 namespace fibermps {
@@ -71,6 +74,36 @@ TEST(AutoSolver, NeverFactorsPastTheLargestDirectSize) {
   EXPECT_STREQ(solver->methodFor(2999), "cholmod");
   EXPECT_STREQ(solver->methodFor(3600), iterativeName());
   expectSolves(*solver, gridLaplacian(60));
+}
+
+// The same system with its unknowns renumbered: a hierarchy kept from the old numbering
+// would precondition the wrong rows; told of the renumbering, amg builds a new one and
+// takes the iterations of a fresh solve.
+TEST(AutoSolver, MultigridStartsAfreshWhenTheUnknownsChange) {
+  if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
+  const SparseMatrix A = gridLaplacian(80);
+  Eigen::VectorXi order = Eigen::VectorXi::LinSpaced(A.rows(), 0, static_cast<int>(A.rows()) - 1);
+  std::reverse(order.data() + A.rows() / 3, order.data() + A.rows());  // a large part moves
+  Eigen::PermutationMatrix<Eigen::Dynamic> P(order);
+  SparseMatrix B(A.rows(), A.cols());
+  B = A.twistedBy(P);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
+  const auto iterations = [&](LinearSolver& solver, const SparseMatrix& M) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(M.rows());
+    const SolveReport r = solver.solve(M, b, x);
+    EXPECT_TRUE(r.ok) << r.message;
+    return r.iterations;
+  };
+  auto fresh = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
+  const long first = iterations(*fresh, A);
+  const long stale = iterations(*fresh, B);  // A's hierarchy on B's rows
+  auto told = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
+  iterations(*told, A);
+  told->unknownsChanged();
+  const long renewed = iterations(*told, B);
+  EXPECT_GT(stale, 2 * first) << "the kept hierarchy should not fit renumbered rows";
+  EXPECT_LE(renewed, first + 1);
+  std::printf("fresh %ld, kept across the renumbering %ld, renewed %ld iterations\n", first, stale, renewed);
 }
 
 TEST(AutoSolver, DefaultIsAuto) {
