@@ -71,7 +71,7 @@ class AutoSolver final : public LinearSolver {
   LinearSolver& pick(const SparseMatrix& A) {
     decideFor(A);
     if (direct(A.rows())) return cholmod();
-    if (!iterative_) iterative_ = makeMultigridSolver(options_.tolerance, options_.maxIterations, options_.reuseHierarchy);
+    if (!iterative_) iterative_ = makeMultigridSolver(options_);
     if (!iterative_) iterative_ = makeConjugateGradientSolver(options_.tolerance, options_.maxIterations);
     return *iterative_;
   }
@@ -101,7 +101,7 @@ std::unique_ptr<LinearSolver> makeLinearSolver(const LinearSolverOptions& option
     case LinearSolverKind::Cholmod: return makeCholmodSolver();
     case LinearSolverKind::ConjugateGradient: return makeConjugateGradientSolver(options.tolerance, options.maxIterations);
     case LinearSolverKind::Multigrid:
-      if (auto amg = makeMultigridSolver(options.tolerance, options.maxIterations, options.reuseHierarchy)) return amg;
+      if (auto amg = makeMultigridSolver(options)) return amg;
       break;  // the scene loader refuses "amg" in such a build; a direct request gets auto
     case LinearSolverKind::Auto: break;
   }

@@ -3,7 +3,7 @@
 
 namespace fibermps {
 
-std::unique_ptr<LinearSolver> makeMultigridSolver(double, int, bool) { return nullptr; }
+std::unique_ptr<LinearSolver> makeMultigridSolver(const LinearSolverOptions&) { return nullptr; }
 bool multigridAvailable() { return false; }
 
 }  // namespace fibermps

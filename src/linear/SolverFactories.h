@@ -19,6 +19,6 @@ class DirectSolver : public LinearSolver {
 std::unique_ptr<DirectSolver> makeCholmodSolver();
 std::unique_ptr<LinearSolver> makeConjugateGradientSolver(double tolerance, int maxIterations);
 // nullptr when the build has no hypre (multigridAvailable() is false).
-std::unique_ptr<LinearSolver> makeMultigridSolver(double tolerance, int maxIterations, bool reuseHierarchy);
+std::unique_ptr<LinearSolver> makeMultigridSolver(const LinearSolverOptions& options);
 
 }  // namespace fibermps

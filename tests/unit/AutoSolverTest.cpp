@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <vector>
 #include <cstdio>
 
 #include "linear/LinearSolver.h"
@@ -99,11 +100,35 @@ TEST(AutoSolver, MultigridStartsAfreshWhenTheUnknownsChange) {
   const long stale = iterations(*fresh, B);  // A's hierarchy on B's rows
   auto told = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
   iterations(*told, A);
+  iterations(*told, A);  // a hierarchy that serves several solves: the next is classical too
   told->unknownsChanged();
   const long renewed = iterations(*told, B);
   EXPECT_GT(stale, 2 * first) << "the kept hierarchy should not fit renumbered rows";
   EXPECT_LE(renewed, first + 1);
   std::printf("fresh %ld, kept across the renumbering %ld, renewed %ld iterations\n", first, stale, renewed);
+}
+
+// Systems whose unknowns change every time (a free-surface flow's pressure): after a
+// hierarchy that served one solve, amg builds the next with aggressive coarsening, which
+// takes more iterations (its mark here) and still solves to the tolerance.
+TEST(AutoSolver, MultigridCoarsensAggressivelyForSystemsThatNeverRepeat) {
+  if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
+  const SparseMatrix A = gridLaplacian(80);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
+  auto solver = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
+  std::vector<long> iterations;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const SolveReport r = solver->solve(A, b, x);
+    ASSERT_TRUE(r.ok) << r.message;
+    EXPECT_LT((b - A * x).norm(), 1e-9 * b.norm());
+    iterations.push_back(r.iterations);
+    solver->unknownsChanged();
+  }
+  std::printf("classical %ld, then aggressive %ld and %ld iterations\n", iterations[0], iterations[1], iterations[2]);
+  EXPECT_GT(iterations[1], iterations[0]);
+  EXPECT_EQ(iterations[2], iterations[1]);
+  EXPECT_LT(iterations[1], 4 * iterations[0]);
 }
 
 TEST(AutoSolver, DefaultIsAuto) {
