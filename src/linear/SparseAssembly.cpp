@@ -12,20 +12,13 @@ void assembleSparse(const MatrixEntries& entries, int rows, int cols, SparseMatr
   assembleSparse(runs, rows, cols, out, b);
 }
 
-void assembleSparse(RowBuffers<MatrixEntry>& produced, int rows, int cols, SparseMatrix& out,
-                    SparseAssemblyBuffers& b, const MatrixEntries* before) {
-  std::vector<EntryRun> runs;
-  if (before) runs.push_back({before->data(), static_cast<long>(before->size())});
-  for (const std::vector<MatrixEntry>& rowsOfThread : produced.perThread)
-    runs.push_back({rowsOfThread.data(), static_cast<long>(rowsOfThread.size())});
-  assembleSparse(runs, rows, cols, out, b);
-  for (std::vector<MatrixEntry>& rowsOfThread : produced.perThread) releaseIfLarge(rowsOfThread);
-}
+namespace {
 
-void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, SparseMatrix& out,
-                    SparseAssemblyBuffers& b) {
-  // Each run is a block that one thread counts and scatters, whatever team OpenMP gives:
-  // the count and the scatter must see the same blocks.
+// The entries' rows and values grouped by column into b.rows / b.values (b.start: where
+// each column begins), in the entries' order within each column. Each run is a block
+// that one thread counts and scatters, whatever team OpenMP gives: the count and the
+// scatter must see the same blocks.
+void groupByColumn(const std::vector<EntryRun>& runs, int cols, SparseAssemblyBuffers& b) {
   const int blocks = static_cast<int>(runs.size());
   long m = 0;
   for (const EntryRun& run : runs) m += run.size;
@@ -64,6 +57,10 @@ void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, Spars
       b.values[p] = entries[e].v;
     }
   }
+}
+
+// The grouped entries as a compressed matrix; b's grouped entries are freed.
+void compressColumns(int rows, int cols, SparseAssemblyBuffers& b, SparseMatrix& out) {
   // Each column: rows sorted (stably, a column holds a few dozen entries), duplicates
   // summed left to right.
 #pragma omp parallel for schedule(static)
@@ -109,6 +106,27 @@ void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, Spars
     }
   releaseIfLarge(b.rows);
   releaseIfLarge(b.values);
+}
+
+}  // namespace
+
+void assembleSparse(const std::vector<EntryRun>& runs, int rows, int cols, SparseMatrix& out,
+                    SparseAssemblyBuffers& b) {
+  groupByColumn(runs, cols, b);
+  compressColumns(rows, cols, b, out);
+}
+
+// The produced rows are freed once grouped, before the matrix is allocated: the two are
+// never held at once.
+void assembleSparse(RowBuffers<MatrixEntry>& produced, int rows, int cols, SparseMatrix& out,
+                    SparseAssemblyBuffers& b, const MatrixEntries* before) {
+  std::vector<EntryRun> runs;
+  if (before) runs.push_back({before->data(), static_cast<long>(before->size())});
+  for (const std::vector<MatrixEntry>& rowsOfThread : produced.perThread)
+    runs.push_back({rowsOfThread.data(), static_cast<long>(rowsOfThread.size())});
+  groupByColumn(runs, cols, b);
+  for (std::vector<MatrixEntry>& rowsOfThread : produced.perThread) releaseIfLarge(rowsOfThread);
+  compressColumns(rows, cols, b, out);
 }
 
 }  // namespace fibermps
