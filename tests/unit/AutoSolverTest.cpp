@@ -1,5 +1,6 @@
 // "auto" (linear/AutoSolver.cpp): which method takes a system, on either side of the
-// crossover, and that each pick solves it.
+// crossover, and that each pick solves it; and how amg (linear/MultigridSolver.cpp), the
+// pick for large systems, keeps or renews its hierarchy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -80,7 +81,7 @@ TEST(AutoSolver, NeverFactorsPastTheLargestDirectSize) {
 // The same system with its unknowns renumbered: a hierarchy kept from the old numbering
 // would precondition the wrong rows; told of the renumbering, amg builds a new one and
 // takes the iterations of a fresh solve.
-TEST(AutoSolver, MultigridStartsAfreshWhenTheUnknownsChange) {
+TEST(Multigrid, StartsAfreshWhenTheUnknownsChange) {
   if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
   const SparseMatrix A = gridLaplacian(80);
   Eigen::VectorXi order = Eigen::VectorXi::LinSpaced(A.rows(), 0, static_cast<int>(A.rows()) - 1);
@@ -111,7 +112,7 @@ TEST(AutoSolver, MultigridStartsAfreshWhenTheUnknownsChange) {
 // Systems whose unknowns change every time (a free-surface flow's pressure): after a
 // hierarchy that served one solve, amg builds the next with aggressive coarsening, which
 // takes more iterations (its mark here) and still solves to the tolerance.
-TEST(AutoSolver, MultigridCoarsensAggressivelyForSystemsThatNeverRepeat) {
+TEST(Multigrid, CoarsensAggressivelyForSystemsThatNeverRepeat) {
   if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
   const SparseMatrix A = gridLaplacian(80);
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
