@@ -7,12 +7,14 @@
 //   u = (I - dt nu L)^-1 (u^k + dt g - dt/rho <grad Q>),   Q <- Q - omega mu <div u>,
 // on the movable particles, Q = 0 on the free surface. Q is smoothed once per iteration
 // (a weighted neighbour average, exact for linear fields) because the particle-scale
-// modes do not converge under Uzawa and would otherwise accumulate. The usual pressure
-// Poisson step then corrects what remains; the pressure written out is P + Q, and the
-// next step's Q starts from it (kept by particle id), so the Poisson step only adds each
-// step's change. Without that carry-over it re-added its share of the pressure every step
-// as a uniform velocity kick after the viscous solve, which the walls never resisted:
-// the first fluid row ran 50 % fast (centre velocity -2.9 %, dP/dx -8 %).
+// modes do not converge under Uzawa and would otherwise accumulate (without it the
+// straight path goes unstable). Its cost: Q loses about 1 % a step where it is MPa, which
+// the Poisson step's P puts back and pressure.max_correction cuts (scenes/README). The
+// usual pressure Poisson step then corrects what remains; the pressure written out is
+// P + Q, and the next step's Q starts from it (kept by particle id), so the Poisson step
+// only adds each step's change. Without that carry-over it re-added its share of the
+// pressure every step as a uniform velocity kick after the viscous solve, which the walls
+// never resisted: the first fluid row ran 50 % fast (centre velocity -2.9 %, dP/dx -8 %).
 // Walls are a zero-normal-gradient boundary for Q: a wall particle next to the fluid takes
 // the weighted mean of its fluid neighbours' Q, so the gradient at the first fluid row has
 // its full support (with fluid neighbours only it saw 85 % of a linear Q's gradient).
