@@ -129,12 +129,15 @@ TEST(Hydrostatic, BottomPressureHoldsStepByStep) {
   std::printf("hydrostatic, step by step (%zu steps): bottom-row pressure within 5 %% of rho g depth in %.1f %%, "
               "within 3 %% in %.1f %%, mean %.3f, worst %.1f %%\n",
               ratios.size(), 100 * share(0.05), 100 * share(0.03), mean, 100 * worst);
-  // The scene's corrected gradient and extrapolated surface: 100 % within 3 %, mean 1.003,
-  // worst 4.3 %. With P = 0 at the surface particles: 100 %, mean 0.988 (it misses the
-  // head of half a spacing), worst 2.8 %. Minimum gradient: 14 %, mean 1.021, worst 144 %.
+  // The scene (corrected gradient, extrapolated surface, the surface test's asymmetry
+  // guard): 100 % within 3 %, mean 1.003, worst 1.4-1.7 % with any of the four solvers.
+  // Without the guard the worst is 4.3-6.6 %, by solver: over the 5000 steps a particle
+  // below the top row is flagged surface (P = 0) about once a step, and 41 times deeper,
+  // 8 of them in the bottom row. With P = 0 at the surface particles the mean is 0.988 (it
+  // misses the head of half a spacing). Minimum gradient: 14 %, mean 1.021, worst 144 %.
   EXPECT_GT(share(0.03), 0.95);
   EXPECT_LT(std::abs(mean - 1.0), 0.01);
-  EXPECT_LT(worst, 0.05);
+  EXPECT_LT(worst, 0.03);
 }
 
 // The long stress run (issue 6): 1e5 steps (100 s at dt 1e-3) of the same tank at
