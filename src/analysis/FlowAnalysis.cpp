@@ -58,7 +58,26 @@ void FlowAnalysis::afterStep(const ParticleSet& particles, double dt, StageTimer
   }
   if (model_) {
     ScopedStageTimer t(timers, stage::kOrientationModel);
-    model_->advance(particles, gradient_, dt);
+    averageForModel(particles);
+    model_->advance(particles, modelGradient_, dt);
+  }
+}
+
+void FlowAnalysis::averageForModel(const ParticleSet& particles) {
+  const Neighbourhood nb{particles.position, list_, kernel_, domain_};
+  const auto fluid = [&](int j) { return particles.kind[j] == ParticleKind::Fluid; };
+  const int n = static_cast<int>(particles.size());
+  modelGradient_.assign(gradient_.begin(), gradient_.end());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (!fluid(i)) continue;
+    Mat2 sum = gradient_[i];
+    double weight = 1.0;
+    forEachNeighbour(nb, i, fluid, [&](int j, const Vec2&, double, double w) {
+      sum += w * gradient_[j];
+      weight += w;
+    });
+    modelGradient_[i] = sum / weight;
   }
 }
 

@@ -43,6 +43,13 @@ class FlowAnalysis {
  private:
   bool needsGradient() const;
   void computeGradient(const ParticleSet& particles);
+  // The model's gradient: each fluid particle's L averaged once over its fluid neighbours
+  // (weights w, itself 1). L from the corrected velocities carries the pressure
+  // correction's particle-scale noise, which would turn the model's fibers like rotary
+  // diffusion (scenes/README.md); one pass removes most of it, more passes little. The
+  // explicit fibers likewise turn in a flow fitted over several l0
+  // (mps/FiberAmbientFlow.h). Frame fields keep the particle's own L.
+  void averageForModel(const ParticleSet& particles);
 
   FlowAnalysisSpec spec_;
   Kernel kernel_;
@@ -52,6 +59,7 @@ class FlowAnalysis {
   NeighbourList list_;
   std::vector<std::uint8_t> movable_;
   std::vector<Mat2> gradient_;
+  std::vector<Mat2> modelGradient_;
   std::size_t gradientFor_ = 0;  // particle count gradient_ was computed for (0: none yet)
   int plainGradients_ = 0;
 };
