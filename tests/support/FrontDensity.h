@@ -7,7 +7,12 @@
 #include <cmath>
 #include <vector>
 
+#include <string>
+
+#include "app/Simulation.h"
 #include "core/ParticleSet.h"
+#include "mps/TimeStep.h"
+#include "scene/SceneLoader.h"
 
 namespace fibermps::testing {
 
@@ -42,6 +47,43 @@ inline FrontDensity frontDensity(const ParticleSet& p, double l0, double yLo, do
   for (double f : rowFront)
     if (f > -1e300) out.dense += std::lround((far - near) / l0);
   return out;
+}
+
+// A channel along +x between yLo and yHi, counted up to xMax (see frontDensity).
+struct Channel {
+  double yLo, yHi, xMax;
+};
+
+struct FrontSample {
+  double time = 0.0;
+  FrontDensity density;
+};
+
+// Runs the scene until t = end or its front has crossed every mark, and counts the band
+// behind the front at the first step past each mark. problem is empty unless a step failed.
+struct FrontRun {
+  std::vector<FrontSample> samples;
+  std::string problem;
+};
+inline FrontRun frontDensityAtMarks(LoadedScene& scene, const Channel& channel, const std::vector<double>& marks,
+                                    double end) {
+  const double l0 = scene.scene.spacing;
+  Simulation simulation(scene);
+  ParticleSet& p = scene.geometry.particles;
+  FrontRun run;
+  double time = 0.0;
+  while (run.samples.size() < marks.size() && time < end) {
+    const double dt = chooseTimeStep(p, simulation.fluid().kernel(), scene.scene.solver).dt;
+    const StepOutcome outcome = simulation.step(dt);
+    if (!outcome.ok) {
+      run.problem = outcome.message;
+      break;
+    }
+    time += dt;
+    const FrontDensity d = frontDensity(p, l0, channel.yLo, channel.yHi, channel.xMax);
+    if (d.front >= marks[run.samples.size()]) run.samples.push_back({time, d});
+  }
+  return run;
 }
 
 }  // namespace fibermps::testing

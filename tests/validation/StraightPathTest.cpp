@@ -13,9 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "app/Simulation.h"
 #include "linear/LinearSolver.h"
-#include "mps/TimeStep.h"
 #include "support/ChannelMetrics.h"
 #include "support/FrontDensity.h"
 #include "support/RunScene.h"
@@ -118,25 +116,16 @@ TEST(StraightPath, FountainFlowNearTheFront) {
 TEST(StraightPath, DISABLED_ResinBehindTheFrontIsDense) {
   LoadedScene scene = loadSceneFile(testing::sceneFile("straight_path.json"), {"time.end=0.08"});
   ASSERT_TRUE(scene.ok());
-  const double l0 = scene.scene.spacing;
-  Simulation simulation(scene);
-  ParticleSet& p = scene.geometry.particles;
   const std::vector<double> marks = {15e-3, 20e-3, 25e-3, 30e-3, 35e-3};
-  std::size_t next = 0;
-  double time = 0.0;
-  while (next < marks.size() && time < 0.08) {
-    const double dt = chooseTimeStep(p, simulation.fluid().kernel(), scene.scene.solver).dt;
-    const StepOutcome outcome = simulation.step(dt);
-    ASSERT_TRUE(outcome.ok) << outcome.message;
-    time += dt;
-    const testing::FrontDensity d = testing::frontDensity(p, l0, 0.0, 5e-3, 60e-3);
-    if (d.front < marks[next]) continue;
+  const testing::FrontRun run = testing::frontDensityAtMarks(scene, {0.0, 5e-3, 60e-3}, marks, 0.08);
+  ASSERT_TRUE(run.problem.empty()) << run.problem;
+  for (const testing::FrontSample& s : run.samples) {
+    const testing::FrontDensity& d = s.density;
     std::printf("straight path: front at %.2f mm (t = %.4f s): %ld particles 1-4 mm behind it, dense %ld (%.1f %%)\n",
-                1e3 * d.front, time, d.counted, d.dense, 100 * d.ratio());
+                1e3 * d.front, s.time, d.counted, d.dense, 100 * d.ratio());
     EXPECT_NEAR(d.ratio(), 1.0, 0.05) << "front at " << d.front;
-    ++next;
   }
-  EXPECT_EQ(next, marks.size()) << "the front did not reach x = 35 mm by 0.08 s";
+  EXPECT_EQ(run.samples.size(), marks.size()) << "the front did not reach x = 35 mm by 0.08 s";
 }
 
 }  // namespace fibermps

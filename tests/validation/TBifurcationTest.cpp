@@ -12,8 +12,6 @@
 
 #include <filesystem>
 
-#include "app/Simulation.h"
-#include "mps/TimeStep.h"
 #include "support/FrontDensity.h"
 #include "support/RunScene.h"
 
@@ -41,25 +39,16 @@ TEST(TBifurcation, FrontReachesTheBottomWallNearThePapersTime) {
 TEST(TBifurcation, DISABLED_ResinBehindTheFrontIsDense) {
   LoadedScene scene = loadSceneFile(testing::sceneFile("t_bifurcation.json"), {"time.end=0.04"});
   ASSERT_TRUE(scene.ok());
-  const double l0 = scene.scene.spacing;
-  Simulation simulation(scene);
-  ParticleSet& p = scene.geometry.particles;
   const std::vector<double> marks = {8e-3, 10e-3, 12e-3, 14e-3};
-  std::size_t next = 0;
-  double time = 0.0;
-  while (next < marks.size() && time < 0.04) {
-    const double dt = chooseTimeStep(p, simulation.fluid().kernel(), scene.scene.solver).dt;
-    const StepOutcome outcome = simulation.step(dt);
-    ASSERT_TRUE(outcome.ok) << outcome.message;
-    time += dt;
-    const testing::FrontDensity d = testing::frontDensity(p, l0, -2.5e-3, 2.5e-3, 15e-3);
-    if (d.front < marks[next]) continue;
+  const testing::FrontRun run = testing::frontDensityAtMarks(scene, {-2.5e-3, 2.5e-3, 15e-3}, marks, 0.04);
+  ASSERT_TRUE(run.problem.empty()) << run.problem;
+  for (const testing::FrontSample& s : run.samples) {
+    const testing::FrontDensity& d = s.density;
     std::printf("t-bifurcation: front at %.2f mm (t = %.4f s): %ld particles 1-4 mm behind it, dense %ld (%.1f %%)\n",
-                1e3 * d.front, time, d.counted, d.dense, 100 * d.ratio());
+                1e3 * d.front, s.time, d.counted, d.dense, 100 * d.ratio());
     EXPECT_NEAR(d.ratio(), 1.0, 0.05) << "front at " << d.front;
-    ++next;
   }
-  EXPECT_EQ(next, marks.size()) << "the front did not reach x = 14 mm by 0.04 s";
+  EXPECT_EQ(run.samples.size(), marks.size()) << "the front did not reach x = 14 mm by 0.04 s";
 }
 
 }  // namespace fibermps
