@@ -295,7 +295,10 @@ Scene readScene(const json& root, SceneErrors& errors, std::vector<SceneKey>* ke
   JsonNode time = top.object("time");
   s.time.end = time.number("end", std::nullopt, Range::positive());
   s.time.courant = time.number("courant", defaults.time.courant, Range::leftOpen(0.0, 1.0));
-  s.time.dtMax = time.number("dt_max", defaults.time.dtMax, Range::positive());
+  // A run shorter than the default bound takes its end time as the bound; a dt_max set
+  // above time.end is refused below.
+  const double dtMaxDefault = s.time.end > 0.0 ? std::min(defaults.time.dtMax, s.time.end) : defaults.time.dtMax;
+  s.time.dtMax = time.number("dt_max", dtMaxDefault, Range::positive());
   s.time.diffusionNumber = time.number("diffusion_number", defaults.time.diffusionNumber, Range::leftOpen(0.0, 0.5));
   scene.fill.stopWhenFull = time.flag("stop_when_full", false);
   if (scene.fill.stopWhenFull && !s.inflow.enabled)

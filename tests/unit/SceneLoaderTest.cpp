@@ -121,6 +121,13 @@ TEST(SceneLoader, InconsistentTimes) {
   EXPECT_NE(only(loadSceneText(with("/time/dt_max", 1.0))).find("time.dt_max"), std::string::npos);
 }
 
+TEST(SceneLoader, ARunShorterThanTheDefaultStepBoundTakesItsEndAsTheBound) {
+  const LoadedScene s = loadSceneText(with("/time/end", 4e-4));  // the default dt_max is 1e-3
+  ASSERT_TRUE(s.ok()) << s.errors.front().line();
+  EXPECT_DOUBLE_EQ(s.scene.solver.time.dtMax, 4e-4);
+  EXPECT_DOUBLE_EQ(loadSceneText(kValid).scene.solver.time.dtMax, 1e-3);
+}
+
 TEST(SceneLoader, AllProblemsAreReportedAtOnce) {
   nlohmann::json j = nlohmann::json::parse(kValid);
   j["fluid"] = {{"density", -5}, {"viscosty", 1}};
