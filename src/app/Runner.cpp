@@ -49,6 +49,23 @@ void removeStaleFrames(const std::filesystem::path& dir) {
   std::filesystem::remove(dir / "fibers.pvd", ec);
 }
 
+// The stages a run times, in the order a step runs them: the simulation's, the
+// observers', then output.
+std::vector<std::string> stageList(const Simulation& simulation,
+                                   const std::vector<std::unique_ptr<RunObserver>>& observers) {
+  std::vector<std::string> names = simulation.stages();
+  for (const auto& observer : observers)
+    for (const std::string& stage : observer->stages()) names.push_back(stage);
+  names.push_back(stage::kOutput);
+  return names;
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& name : names) out += (out.empty() ? "" : ", ") + name;
+  return out;
+}
+
 }  // namespace
 
 std::string describeScene(const LoadedScene& loaded) {
@@ -72,14 +89,21 @@ std::string describeScene(const LoadedScene& loaded) {
   if (std::isfinite(viscous))
     out << "; the explicit viscous limit is " << viscous << " s"
         << (scheme == ViscosityScheme::Auto ? " (auto: explicit viscosity when dt is within it, implicit otherwise)" : "");
-  out << ". Stages: neighbour search, " << (s.solver.gravity.norm() > 0 ? "gravity, " : "") << "predictor ("
-      << nameOf(scheme) << " viscosity, nu = " << s.solver.fluid.kinematicViscosity() << " m^2/s"
+  // The stages from the objects a run builds (on a copy: building them may touch the particles).
+  LoadedScene planned = loaded;
+  const Simulation simulation(planned);
+  const std::vector<std::string> stages = stageList(simulation, makeObservers(planned, simulation));
+  const bool findsSurface = std::find(stages.begin(), stages.end(), stage::kFreeSurface) != stages.end();
+  out << ". Stages: " << joined(stages) << ". Predictor: " << nameOf(scheme) << " viscosity, nu = "
+      << s.solver.fluid.kinematicViscosity() << " m^2/s"
       << (scheme == ViscosityScheme::Explicit ? std::string() : ", solver " + describe({s.solver.fluid.viscositySolver}))
-      << "), free surface (beta " << s.solver.pressure.freeSurfaceBeta << "), pressure Poisson ("
-      << describe({s.solver.pressure.solver}) << ", "
-      << (s.solver.pressure.source == PressureSource::Mixed ? "mixed" : "pnd") << " source), correction ("
-      << nameOf(s.solver.pressure.gradient) << " pressure gradient) with collision guard, output every " << s.output.every << " s (about "
-      << static_cast<long>(std::ceil(s.solver.time.end / s.output.every - 1e-9)) + 1 << " frames).";
+      << ". ";
+  if (findsSurface) out << "Free surface: n < " << s.solver.pressure.freeSurfaceBeta << " n0. ";
+  out << "Pressure Poisson: " << describe({s.solver.pressure.solver}) << ", "
+      << (s.solver.pressure.source == PressureSource::Mixed ? "mixed" : "pnd") << " source. Correction: "
+      << nameOf(s.solver.pressure.gradient) << " pressure gradient, with collision guard. Output every "
+      << s.output.every << " s (about " << static_cast<long>(std::ceil(s.solver.time.end / s.output.every - 1e-9)) + 1
+      << " frames).";
   const FiberSet& fibers = loaded.geometry.fibers;
   if (!fibers.empty()) {
     out << " Fibers: " << fibers.size() << " of " << s.fibers.particlesPerFiber << " particles ("
@@ -99,7 +123,7 @@ std::string describeScene(const LoadedScene& loaded) {
         << " orientation.";
   if (s.orientationModel.enabled) {
     const OrientationModelSpec& m = s.orientationModel;
-    out << " Orientation model on the fluid particles (velocity gradient and orientation model stages): r = "
+    out << " Orientation model on the fluid particles: r = "
         << m.aspectRatio << ", " << m.cells << " cells, " << (m.initial == ModelStart::Aligned ? "aligned" : "isotropic");
     if (m.initial == ModelStart::Aligned) out << " at " << m.angleDeg << " deg";
     out << " start, C_I =";
@@ -133,10 +157,7 @@ class RunLoop {
     summary_.viscosityScheme = nameOf(scene_.solver.fluid.viscosityScheme);
     summary_.pressureSolver = nameOf(scene_.solver.pressure.solver);
     summary_.checkpointEvery = options_.checkpointEvery;
-    summary_.stages = simulation_.stages();
-    for (const auto& observer : observers_)
-      for (const std::string& stage : observer->stages()) summary_.stages.push_back(stage);
-    summary_.stages.push_back(stage::kOutput);
+    summary_.stages = stageList(simulation_, observers_);
     for (const auto& observer : observers_)
       for (double t : observer->eventTimes()) eventTimes_.push_back(t);
     std::sort(eventTimes_.begin(), eventTimes_.end());

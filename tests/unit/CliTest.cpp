@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sys/wait.h>
 
+#include <nlohmann/json.hpp>
+
 #include "support/Cli.h"
 
 namespace {
@@ -77,11 +79,32 @@ TEST_F(Cli, InvalidSceneExitsWith2AndWritesNothing) {
 TEST_F(Cli, CheckDescribesTheScene) {
   EXPECT_EQ(run("check " + scene(kTank).string(), log), 0);
   EXPECT_NE(read(log).find("50 fluid"), std::string::npos) << read(log);
-  EXPECT_NE(read(log).find("correction (minimum pressure gradient)"), std::string::npos) << read(log);
+  EXPECT_NE(read(log).find("Correction: minimum pressure gradient"), std::string::npos) << read(log);
   EXPECT_EQ(run("check " + scene(kTank).string() + " --print-scene", log), 0);
   EXPECT_NE(read(log).find("\"courant\": 0.2"), std::string::npos) << read(log);
   EXPECT_EQ(run("check " + scene(kTank).string() + " --print-keys", log), 0);
   EXPECT_NE(read(log).find("| `time.courant` | 0.2 | (0, 1] |"), std::string::npos) << read(log);
+}
+
+// check names the stages a run of the scene times, in its order: with a free surface, and
+// in a closed box filled to the lid, without.
+TEST_F(Cli, CheckListsTheStagesARunTimes) {
+  std::string closed = kTank;
+  const std::string open = "[[0, 0.2], [0, 0], [0.1, 0], [0.1, 0.2]]";
+  closed.replace(closed.find(open), open.size(), "[[0, 0.05], [0, 0], [0.1, 0], [0.1, 0.05], [0, 0.05]]");
+  for (const bool lid : {false, true}) {
+    const fs::path out = dir / "out";
+    const std::string file = scene(lid ? closed : kTank).string();
+    ASSERT_EQ(run("run " + file + " --quiet --out " + out.string(), log), 0) << read(log);
+    const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+    std::string stages;
+    for (const auto& stage : summary["stages"])
+      stages += (stages.empty() ? "" : ", ") + stage.get<std::string>();
+    EXPECT_EQ(stages.find("free surface") == std::string::npos, lid) << stages;
+    ASSERT_EQ(run("check " + file, log), 0) << read(log);
+    EXPECT_NE(read(log).find("Stages: " + stages + "."), std::string::npos) << read(log) << "\n" << stages;
+    fs::remove_all(out);
+  }
 }
 
 TEST_F(Cli, RunWritesFramesSeriesAndSummary) {
