@@ -1,30 +1,24 @@
 #pragma once
 // Couples implicit viscosity with the pressure that drives the flow. At diffusion numbers
-// nu dt / l0^2 in the hundreds, a viscous predictor without pressure nearly stops the fluid
-// and the projection puts the flow back as a plug that slips at the walls (centre velocity
-// 28 % low in the straight path). Here a "Stokes pressure" Q is found by Uzawa iterations
-// inside the step,
+// nu dt / l0^2 in the hundreds, a viscous predictor without pressure nearly stops the
+// fluid, and the projection puts the flow back as a plug that slips at the walls. Here a
+// "Stokes pressure" Q is found by Uzawa iterations inside the step,
 //   u = (I - dt nu L)^-1 (u^k + dt g - dt/rho <grad Q>),   Q <- Q - omega mu <div u>,
-// on the movable particles, Q = 0 on the free surface. Q is smoothed once per iteration
-// (a weighted neighbour average, exact for linear fields) because the particle-scale
-// modes do not converge under Uzawa and would otherwise accumulate (without it the
-// straight path goes unstable). Its cost: Q loses about 1 % a step where it is MPa, which
-// the Poisson step's P puts back and pressure.max_correction cuts (scenes/README). The
-// usual pressure Poisson step then corrects what remains; the pressure written out is
-// P + Q, and the next step's Q starts from it (kept by particle id), so the Poisson step
-// only adds each step's change. Without that carry-over it re-added its share of the
-// pressure every step as a uniform velocity kick after the viscous solve, which the walls
-// never resisted: the first fluid row ran 50 % fast (centre velocity -2.9 %, dP/dx -8 %).
-// Walls are a zero-normal-gradient boundary for Q: a wall particle next to the fluid takes
-// the weighted mean of its fluid neighbours' Q, so the gradient at the first fluid row has
-// its full support (with fluid neighbours only it saw 85 % of a linear Q's gradient).
-//
-// Opt-in (fluid.stokes_iterations, default 0) while it is young: on the straight path it
-// takes the centre-velocity error from -28 % to -1.0 % and dP/dx from -80 % to -3.4 % with
-// 12 iterations (and about as well with 1-4, since Q carries over and so converges across
-// steps), but its relaxation has to suit the scene: with a moving free-slip wall
-// (Couette with a slipping plate) omega 0.5 and 0.8 blow up within four steps and 0.3
-// runs; on the straight path at l0 = 0.125 mm 0.8 diverges and 0.5 runs.
+// on the movable particles, Q = 0 on the free surface.
+// - Q is smoothed once per iteration (a weighted neighbour average, exact for linear
+//   fields): its particle-scale modes do not converge under Uzawa and would accumulate.
+//   The cost: Q loses about 1 % a step where it is MPa, which the Poisson step's P puts
+//   back and pressure.max_correction cuts (scenes/README, "Known problems").
+// - The Poisson step corrects what remains. The pressure written out is P + Q, and the next
+//   step's Q starts from it (kept by particle id): Q converges across steps and P holds
+//   only the step's change. Re-solving the whole pressure every step would kick the fluid
+//   uniformly after the viscous solve, which the walls do not resist.
+// - Walls are a zero-normal-gradient boundary for Q: a wall particle next to the fluid
+//   takes the weighted mean of its fluid neighbours' Q, so the gradient at the first fluid
+//   row has its full support.
+// Off by default (fluid.stokes_iterations 0; the straight paths and the T-bifurcation use
+// 4). omega has to suit the scene: next to a moving free-slip wall 0.5 and 0.8 diverge and
+// 0.3 runs; on the straight path at l0 = 0.125 mm 0.8 diverges and 0.5 runs.
 #include <vector>
 
 #include "core/Parallel.h"
