@@ -5,9 +5,8 @@
 // curved (fountain) front is measured behind itself rather than behind its tip.
 #include <algorithm>
 #include <cmath>
-#include <vector>
-
 #include <string>
+#include <vector>
 
 #include "app/Simulation.h"
 #include "core/ParticleSet.h"
