@@ -22,6 +22,7 @@
 #include "io/FrameWriter.h"
 #include "linear/LinearSolver.h"
 #include "mps/FluidSolver.h"
+#include "mps/SystemSolverOptions.h"
 #include "mps/TimeStep.h"
 #include "scene/SummaryJson.h"
 
@@ -96,10 +97,10 @@ std::string describeScene(const LoadedScene& loaded) {
   const bool findsSurface = std::find(stages.begin(), stages.end(), stage::kFreeSurface) != stages.end();
   out << ". Stages: " << joined(stages) << ". Predictor: " << nameOf(scheme) << " viscosity, nu = "
       << s.solver.fluid.kinematicViscosity() << " m^2/s"
-      << (scheme == ViscosityScheme::Explicit ? std::string() : ", solver " + describe({s.solver.fluid.viscositySolver}))
+      << (scheme == ViscosityScheme::Explicit ? std::string() : ", solver " + describe(viscousSolverOptions(s.solver)))
       << ". ";
   if (findsSurface) out << "Free surface: n < " << s.solver.pressure.freeSurfaceBeta << " n0. ";
-  out << "Pressure Poisson: " << describe({s.solver.pressure.solver}) << ", "
+  out << "Pressure Poisson: " << describe(pressureSolverOptions(s.solver)) << ", "
       << (s.solver.pressure.source == PressureSource::Mixed ? "mixed" : "pnd") << " source. Correction: "
       << nameOf(s.solver.pressure.gradient) << " pressure gradient, with collision guard. Output every "
       << s.output.every << " s (about " << static_cast<long>(std::ceil(s.solver.time.end / s.output.every - 1e-9)) + 1

@@ -99,7 +99,7 @@ struct LinearSolverOptions {
   int maxIterations = 2000;
   // auto (linear/AutoSolver.cpp): a system whose factor takes more than this many
   // operations per unknown goes to multigrid, as does every one from largestDirect
-  // unknowns (the crossover is measured in docs/benchmarks.md).
+  // unknowns. The fluid step sets each system's own (mps/SystemSolverOptions.h).
   double crossover = 16000.0;
   long largestDirect = 200000;
   long smallestJudged = 2000;  // below this many unknowns auto always factors

@@ -15,6 +15,7 @@
 #include "mps/PressureCorrection.h"
 #include "mps/StabilityCheck.h"
 #include "mps/SurfacePressure.h"
+#include "mps/SystemSolverOptions.h"
 #include "mps/TimeStep.h"
 #include "mps/ViscosityExplicit.h"
 
@@ -30,10 +31,10 @@ void noteMethod(std::vector<std::string>& methods, const char* method) {
 FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Kernel& kernel,
                          const SolverSettings& settings)
     : particles_(particles), domain_(domain), kernel_(kernel), settings_(settings),
-      implicitViscosity_({settings.fluid.viscositySolver, settings.pressure.tolerance, settings.pressure.maxIterations}),
+      implicitViscosity_(viscousSolverOptions(settings)),
       stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation, settings.fluid.stokesTolerance}),
       wallMotion_(particles, settings.reciprocatingWalls) {
-  pressureSolver_ = makeLinearSolver({settings.pressure.solver, settings.pressure.tolerance, settings.pressure.maxIterations});
+  pressureSolver_ = makeLinearSolver(pressureSolverOptions(settings));
   // The list is built at r^k and reused at r*: the skin covers what two particles can
   // close in during the predictor (checked each step, rebuilt when exceeded).
   searchRadius_ = kernel_.re + (2.0 * settings_.time.courant + 0.2) * kernel_.l0;

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <vector>
 #include <cstdio>
+#include <vector>
 
 #include "linear/LinearSolver.h"
+#include "linear/SolverFactories.h"
+#include "mps/SystemSolverOptions.h"
 
 namespace fibermps {
 namespace {
@@ -24,6 +26,29 @@ SparseMatrix gridLaplacian(int n) {
       if (i < n - 1) t.emplace_back(at(i, j), at(i + 1, j), -1.0);
       if (j > 0) t.emplace_back(at(i, j), at(i, j - 1), -1.0);
       if (j < n - 1) t.emplace_back(at(i, j), at(i, j + 1), -1.0);
+    }
+  SparseMatrix A(n * n, n * n);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
+// The same with every neighbour within `radius` grid spacings coupled, as the particles
+// within re = 2.1 l0 are: a denser factor than the 5-point one at the same size.
+SparseMatrix discLaplacian(int n, double radius) {
+  std::vector<Eigen::Triplet<double>> t;
+  const int r = static_cast<int>(radius);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      double diagonal = 0.01;
+      for (int di = -r; di <= r; ++di)
+        for (int dj = -r; dj <= r; ++dj) {
+          if ((di == 0 && dj == 0) || di * di + dj * dj > radius * radius) continue;
+          diagonal += 1.0;
+          if (i + di < 0 || i + di >= n || j + dj < 0 || j + dj >= n) continue;
+          t.emplace_back(i * n + j, (i + di) * n + j + dj, -1.0);
+        }
+      t.emplace_back(i * n + j, i * n + j, diagonal);
     }
   SparseMatrix A(n * n, n * n);
   A.setFromTriplets(t.begin(), t.end());
@@ -67,6 +92,28 @@ TEST(AutoSolver, MovesToMultigridWhenTheFactorIsDear) {
   EXPECT_STREQ(solver->methodFor(A.rows() + 100), iterativeName());  // about the same size
   EXPECT_STREQ(solver->methodFor(2 * A.rows()), "cholmod");        // a new size is judged anew
   expectSolves(*solver, A);
+}
+
+// Each system of the fluid step judges by its own crossover (mps/SystemSolverOptions.h),
+// which grows with the solves a factor serves: a matrix whose factor costs about 10 000
+// operations per unknown is factored as a viscous system with 4 Uzawa iterations a step,
+// and solved by multigrid as a pressure system or as a viscous one without them.
+TEST(AutoSolver, EachSystemLeavesTheFactorAtItsOwnCost) {
+  const SparseMatrix A = discLaplacian(105, 2.1);  // 11 025 unknowns
+  SolverSettings uzawa, plain;
+  uzawa.fluid.stokesIterations = 4;
+  plain.fluid.stokesIterations = 0;
+  const double operations = makeCholmodSolver()->analysedOperationsPerUnknown(A);
+  ASSERT_GT(operations, pressureSolverOptions(uzawa).crossover);
+  ASSERT_GT(operations, viscousSolverOptions(plain).crossover);
+  ASSERT_LT(operations, viscousSolverOptions(uzawa).crossover);
+  for (const auto& [options, method] : {std::pair{pressureSolverOptions(uzawa), iterativeName()},
+                                        std::pair{viscousSolverOptions(plain), iterativeName()},
+                                        std::pair{viscousSolverOptions(uzawa), "cholmod"}}) {
+    auto solver = makeLinearSolver(options);
+    expectSolves(*solver, A);
+    EXPECT_STREQ(solver->methodFor(A.rows()), method) << "crossover " << options.crossover;
+  }
 }
 
 TEST(AutoSolver, NeverFactorsPastTheLargestDirectSize) {
