@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -35,14 +36,16 @@ std::string readText(const std::filesystem::path& path) {
 
 // This process's environment without the launcher's variables (Open MPI, PMIx, PMI): a run
 // started from a rank is a process of its own, and must not try to join the rank's job when
-// its linear solver initialises MPI.
-std::vector<char*> childEnvironment() {
+// its linear solver initialises MPI. With passiveWaits, OMP_WAIT_POLICY=passive is added.
+std::vector<char*> childEnvironment(bool passiveWaits) {
+  static std::string passive = "OMP_WAIT_POLICY=passive";
   std::vector<char*> out;
   for (char** e = environ; *e != nullptr; ++e) {
     const std::string_view entry(*e);
     if (entry.rfind("OMPI_", 0) == 0 || entry.rfind("PMIX_", 0) == 0 || entry.rfind("PMI_", 0) == 0) continue;
     out.push_back(*e);
   }
+  if (passiveWaits) out.push_back(passive.data());
   out.push_back(nullptr);
   return out;
 }
@@ -164,14 +167,18 @@ int runEnsemble(const EnsembleOptions& options) {
         return;
       }
   };
+  // Runs whose threads outnumber the cores get waiting threads that sleep, unless the user
+  // chose a policy: libgomp's idle threads spin, and runs that share cores then slow each
+  // other many times over (README).
+  const bool passiveWaits = jobs * threads > cores && threads > 1 && std::getenv("OMP_WAIT_POLICY") == nullptr;
   if (root)
-    std::printf("ensemble: %d runs of %s, seeds %ld-%ld, %d at a time (%d thread%s each)%s, into %s\n",
+    std::printf("ensemble: %d runs of %s, seeds %ld-%ld, %d at a time (%d thread%s each%s)%s, into %s\n",
                 options.runs, options.scenePath.c_str(), seed0, seed0 + options.runs - 1, jobs, threads,
-                threads == 1 ? "" : "s",
+                threads == 1 ? "" : "s", passiveWaits ? ", more than the cores: waiting threads sleep" : "",
                 cluster.size() > 1 ? (" on each of " + std::to_string(cluster.size()) + " MPI ranks").c_str() : "",
                 dir.c_str());
   std::fflush(stdout);
-  std::vector<char*> environment = childEnvironment();
+  std::vector<char*> environment = childEnvironment(passiveWaits);
   std::vector<int> mine;  // this rank's share of the runs
   for (int r = cluster.rank(); r < options.runs; r += cluster.size()) mine.push_back(r);
   for (const int r : mine) {

@@ -5,8 +5,11 @@
 // seeds and rank 0 writes the same merge as one machine does.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -88,6 +91,29 @@ TEST_F(Ensemble, PassesCheckpointsToEveryRun) {
       << read(dir / "log");
   for (int seed : {1, 2}) EXPECT_TRUE(fs::exists(out / ("seed_" + std::to_string(seed)) / "checkpoint.bin")) << seed;
   EXPECT_EQ(run("ensemble " + scene.string() + " --runs 2 --checkpoint-every -1", dir / "log"), 2);
+}
+
+// Runs whose threads outnumber the cores get waiting threads that sleep (their spinning
+// slows runs that share cores many times over); runs that fit the cores keep spinning, and
+// a policy the user set is kept.
+TEST_F(Ensemble, ThreadsBeyondTheCoresSleepWhileTheyWait) {
+  ::unsetenv("OMP_WAIT_POLICY");
+  const std::string jobs = std::to_string(std::max(1u, std::thread::hardware_concurrency()));
+  const std::string note = "more than the cores: waiting threads sleep";
+  ASSERT_EQ(run("ensemble " + scene.string() + " --runs 2 --jobs " + jobs + " --threads 2 --out " +
+                    (dir / "shared").string(), dir / "log"), 0)
+      << read(dir / "log");
+  EXPECT_NE(read(dir / "log").find(note), std::string::npos) << read(dir / "log");
+  ASSERT_EQ(run("ensemble " + scene.string() + " --runs 1 --jobs 1 --threads 1 --out " +
+                    (dir / "alone").string(), dir / "log"), 0)
+      << read(dir / "log");
+  EXPECT_EQ(read(dir / "log").find(note), std::string::npos) << read(dir / "log");
+  ::setenv("OMP_WAIT_POLICY", "active", 1);
+  ASSERT_EQ(run("ensemble " + scene.string() + " --runs 2 --jobs " + jobs + " --threads 2 --out " +
+                    (dir / "chosen").string(), dir / "log"), 0)
+      << read(dir / "log");
+  ::unsetenv("OMP_WAIT_POLICY");
+  EXPECT_EQ(read(dir / "log").find(note), std::string::npos) << read(dir / "log");
 }
 
 TEST_F(Ensemble, MergeNamesARunWithoutStatisticsAndMergesTheRest) {
