@@ -100,7 +100,7 @@ std::string describeScene(const LoadedScene& loaded) {
       << (scheme == ViscosityScheme::Explicit ? std::string() : ", solver " + describe(viscousSolverOptions(s.solver)))
       << ". ";
   if (findsSurface) out << "Free surface: n < " << s.solver.pressure.freeSurfaceBeta << " n0. ";
-  out << "Pressure Poisson: " << describe(pressureSolverOptions(s.solver)) << ", "
+  out << "Pressure Poisson: " << describe(pressureSolverOptions(s.solver, findsSurface)) << ", "
       << (s.solver.pressure.source == PressureSource::Mixed ? "mixed" : "pnd") << " source. Correction: "
       << nameOf(s.solver.pressure.gradient) << " pressure gradient, with collision guard. Output every "
       << s.output.every << " s (about " << static_cast<long>(std::ceil(s.solver.time.end / s.output.every - 1e-9)) + 1

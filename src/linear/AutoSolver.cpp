@@ -91,8 +91,11 @@ class AutoSolver final : public LinearSolver {
 
 std::string describe(const LinearSolverOptions& options) {
   if (options.kind != LinearSolverKind::Auto) return nameOf(options.kind);
+  const std::string iterative = multigridAvailable() ? "amg" : "cg";
+  if (options.crossover <= 0.0)
+    return "auto: cholmod under " + std::to_string(options.smallestJudged) + " unknowns, " + iterative + " from there";
   return std::string("auto: cholmod while a factor takes under ") + std::to_string(static_cast<long>(options.crossover)) +
-         " operations per unknown, " + (multigridAvailable() ? "amg" : "cg") + " otherwise and from " +
+         " operations per unknown, " + iterative + " otherwise and from " +
          std::to_string(options.largestDirect) + " unknowns";
 }
 

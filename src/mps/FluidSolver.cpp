@@ -34,7 +34,6 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
       implicitViscosity_(viscousSolverOptions(settings)),
       stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation, settings.fluid.stokesTolerance}),
       wallMotion_(particles, settings.reciprocatingWalls) {
-  pressureSolver_ = makeLinearSolver(pressureSolverOptions(settings));
   // The list is built at r^k and reused at r*: the skin covers what two particles can
   // close in during the predictor (checked each step, rebuilt when exceeded).
   searchRadius_ = kernel_.re + (2.0 * settings_.time.courant + 0.2) * kernel_.l0;
@@ -43,6 +42,7 @@ FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Ker
   // free surface to find (see fluidFillsContainer).
   findsFreeSurface_ = emitter_ || !wallMotion_.onlySlidesAlongPeriodicAxes(domain_) ||
                       !fluidFillsContainer(particles_, domain_, 2.0 * kernel_.l0);
+  pressureSolver_ = makeLinearSolver(pressureSolverOptions(settings, findsFreeSurface_));
   if (!findsFreeSurface_) std::fill(particles_.freeSurface.begin(), particles_.freeSurface.end(), 0);
 }
 

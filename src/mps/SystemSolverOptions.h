@@ -16,7 +16,11 @@ namespace fibermps {
 // Viscous: 6000 with one solve a factor (jeffery_ar10 ties at 5340), 16 000 with five
 // (the mold of bench_scale), linear in between.
 inline double viscousCrossover(int stokesIterations) { return 6000.0 + 2500.0 * stokesIterations; }
+// Pressure: 8000 where a free surface changes the unknowns, and so amg's hierarchy, every
+// step; in a container the fluid fills the hierarchy is kept and amg was faster at every
+// size measured (2 496 to 14 880 unknowns), so every size auto judges goes to it.
 constexpr double kPressureCrossover = 8000.0;
+constexpr double kFilledPressureCrossover = 0.0;
 
 inline LinearSolverOptions viscousSolverOptions(const SolverSettings& s) {
   LinearSolverOptions options{s.fluid.viscositySolver, s.pressure.tolerance, s.pressure.maxIterations};
@@ -24,9 +28,10 @@ inline LinearSolverOptions viscousSolverOptions(const SolverSettings& s) {
   return options;
 }
 
-inline LinearSolverOptions pressureSolverOptions(const SolverSettings& s) {
+// freeSurface: the step searches for a free surface (FluidSolver::findsFreeSurface).
+inline LinearSolverOptions pressureSolverOptions(const SolverSettings& s, bool freeSurface) {
   LinearSolverOptions options{s.pressure.solver, s.pressure.tolerance, s.pressure.maxIterations};
-  options.crossover = kPressureCrossover;
+  options.crossover = freeSurface ? kPressureCrossover : kFilledPressureCrossover;
   return options;
 }
 

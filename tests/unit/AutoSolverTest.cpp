@@ -94,25 +94,38 @@ TEST(AutoSolver, MovesToMultigridWhenTheFactorIsDear) {
   expectSolves(*solver, A);
 }
 
-// Each system of the fluid step judges by its own crossover (mps/SystemSolverOptions.h),
-// which grows with the solves a factor serves: a matrix whose factor costs about 10 000
-// operations per unknown is factored as a viscous system with 4 Uzawa iterations a step,
-// and solved by multigrid as a pressure system or as a viscous one without them.
+// Each system of the fluid step judges by its own crossover (mps/SystemSolverOptions.h).
+// A viscous factor's grows with the solves it serves: a matrix whose factor costs about
+// 10 000 operations per unknown is factored as a viscous system with 4 Uzawa iterations a
+// step and solved by multigrid without them, or as a pressure system. A pressure system
+// of about 5 000 is factored under a free surface and solved by multigrid in a container
+// the fluid fills (whose hierarchy is kept).
 TEST(AutoSolver, EachSystemLeavesTheFactorAtItsOwnCost) {
-  const SparseMatrix A = discLaplacian(105, 2.1);  // 11 025 unknowns
+  const SparseMatrix dear = discLaplacian(105, 2.1);   // 11 025 unknowns
+  const SparseMatrix middle = discLaplacian(60, 2.1);  // 3 600 unknowns
   SolverSettings uzawa, plain;
   uzawa.fluid.stokesIterations = 4;
   plain.fluid.stokesIterations = 0;
-  const double operations = makeCholmodSolver()->analysedOperationsPerUnknown(A);
-  ASSERT_GT(operations, pressureSolverOptions(uzawa).crossover);
-  ASSERT_GT(operations, viscousSolverOptions(plain).crossover);
-  ASSERT_LT(operations, viscousSolverOptions(uzawa).crossover);
-  for (const auto& [options, method] : {std::pair{pressureSolverOptions(uzawa), iterativeName()},
-                                        std::pair{viscousSolverOptions(plain), iterativeName()},
-                                        std::pair{viscousSolverOptions(uzawa), "cholmod"}}) {
-    auto solver = makeLinearSolver(options);
-    expectSolves(*solver, A);
-    EXPECT_STREQ(solver->methodFor(A.rows()), method) << "crossover " << options.crossover;
+  const double dearOperations = makeCholmodSolver()->analysedOperationsPerUnknown(dear);
+  const double middleOperations = makeCholmodSolver()->analysedOperationsPerUnknown(middle);
+  ASSERT_GT(dearOperations, pressureSolverOptions(uzawa, true).crossover);
+  ASSERT_GT(dearOperations, viscousSolverOptions(plain).crossover);
+  ASSERT_LT(dearOperations, viscousSolverOptions(uzawa).crossover);
+  ASSERT_LT(middleOperations, pressureSolverOptions(uzawa, true).crossover);
+  ASSERT_GT(middleOperations, pressureSolverOptions(uzawa, false).crossover);
+  struct Case {
+    const SparseMatrix& matrix;
+    LinearSolverOptions options;
+    const char* method;
+  };
+  for (const Case& c : {Case{dear, pressureSolverOptions(uzawa, true), iterativeName()},
+                        Case{dear, viscousSolverOptions(plain), iterativeName()},
+                        Case{dear, viscousSolverOptions(uzawa), "cholmod"},
+                        Case{middle, pressureSolverOptions(uzawa, true), "cholmod"},
+                        Case{middle, pressureSolverOptions(uzawa, false), iterativeName()}}) {
+    auto solver = makeLinearSolver(c.options);
+    expectSolves(*solver, c.matrix);
+    EXPECT_STREQ(solver->methodFor(c.matrix.rows()), c.method) << c.matrix.rows() << " unknowns, crossover " << c.options.crossover;
   }
 }
 
