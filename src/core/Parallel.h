@@ -34,12 +34,15 @@ void releaseIfLarge(Vector& v) {
 // order: out ends as a serial loop calling row(i, out) for i = 0, 1, ... would leave it.
 // row(i, buffer) pushes row i's items onto buffer and touches nothing shared. With
 // rowEnd, (*rowEnd)[i + 1] is out's size after row i ((*rowEnd)[0] its size before).
-// expected: about how many items all rows make (0: unknown); each thread reserves its
-// share, so that a buffer freed after use (releaseIfLarge) does not regrow by doubling.
+// expected: about how many items all rows make (0: as many as the buffers' last call
+// made); each thread reserves its share and a sixteenth more, so that a buffer freed after
+// use (releaseIfLarge) does not regrow by doubling (a doubling holds the old and the new
+// buffer at once, and leaves up to twice what is needed).
 template <class T>
 struct RowBuffers {
   std::vector<std::vector<T>> perThread;
   std::vector<int> firstRow;  // buffer t holds rows firstRow[t] .. firstRow[t + 1] - 1
+  std::size_t lastTotal = 0;  // the items the last call made
 };
 
 // An allocator whose vectors leave new elements default-initialised: appendRows sizes its
@@ -82,9 +85,15 @@ void produceRows(int n, RowBuffers<T>& buffers, Row&& row, std::size_t expected 
     const int hi = static_cast<int>(static_cast<long>(n) * (t + 1) / team);
     buffers.firstRow[t] = lo;
     std::vector<T>& mine = buffers.perThread[t];
-    if (n > 0) mine.reserve(expected / static_cast<std::size_t>(n) * static_cast<std::size_t>(hi - lo) + 64);
+    if (n > 0) {
+      const std::size_t share = (expected > 0 ? expected : buffers.lastTotal) * static_cast<std::size_t>(hi - lo) /
+                                static_cast<std::size_t>(n);
+      mine.reserve(share + share / 16 + 64);
+    }
     for (int i = lo; i < hi; ++i) row(i, mine);
   }
+  buffers.lastTotal = 0;
+  for (const std::vector<T>& b : buffers.perThread) buffers.lastTotal += b.size();
 }
 
 template <class T, class Allocator, class Row>
