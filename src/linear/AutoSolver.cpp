@@ -9,6 +9,7 @@
 // are always factored, systems from largestDirect never are (their factor would take
 // minutes and GiB).
 // Counted, not timed: the same scene picks the same solvers on any machine.
+#include <algorithm>
 #include <cmath>
 
 #include "linear/SolverFactories.h"
@@ -20,7 +21,11 @@ constexpr double kSizeClass = 1.25;
 
 class AutoSolver final : public LinearSolver {
  public:
-  explicit AutoSolver(const LinearSolverOptions& options) : options_(options) {}
+  explicit AutoSolver(const LinearSolverOptions& options) : options_(options) {
+    // A crossover of 0: no factor is cheap enough, so every size from smallestJudged goes
+    // to multigrid without a symbolic analysis to judge it.
+    if (options_.crossover <= 0.0) options_.largestDirect = std::min(options_.largestDirect, options_.smallestJudged);
+  }
   const char* name() const override { return "auto"; }
   bool factors(const SparseMatrix& A) override {
     decideFor(A);
