@@ -74,7 +74,6 @@ void CellGrid::findNeighbours(const std::vector<Vec2>& position, const Domain& d
   sortedPosition_.resize(n);
 #pragma omp parallel for schedule(static)
   for (int s = 0; s < n; ++s) sortedPosition_[s] = position[sortedParticle_[s]];
-  const std::size_t previous = out.index.size();  // the particles move little between searches
   out.index.clear();
   appendRows(n, buffers_, out.index, &out.offset, [&](int i, std::vector<int>& row) {
     const int ci = particleCell_[i];
@@ -106,7 +105,7 @@ void CellGrid::findNeighbours(const std::vector<Vec2>& position, const Domain& d
         a = last + 1;
       }
     }
-  }, previous);
+  });
 }
 
 }  // namespace fibermps
