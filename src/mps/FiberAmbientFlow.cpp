@@ -32,6 +32,37 @@ struct Moments {
   }
 };
 
+struct FitPoint {
+  Vec2 position, velocity;  // relative to the fiber's centre
+};
+
+// The two-shell fit of FiberAmbientFlow.h: the points split at their mean squared distance
+// from the centre, each shell fitted alone, and the fits extrapolated to 1 / <rho^2> = 0.
+// One fit over all points where a shell does not span the plane.
+bool extrapolatedGradient(const std::vector<FitPoint>& points, Mat2& L) {
+  Moments all;
+  double meanSquare = 0.0;
+  for (const FitPoint& p : points) {
+    all.add(p.position, p.velocity);
+    meanSquare += p.position.squaredNorm();
+  }
+  if (!all.gradient(L)) return false;
+  meanSquare /= static_cast<double>(points.size());
+  Moments shell[2];
+  double squares[2] = {0.0, 0.0};
+  for (const FitPoint& p : points) {
+    const double r2 = p.position.squaredNorm();
+    const int k = r2 < meanSquare ? 0 : 1;
+    shell[k].add(p.position, p.velocity);
+    squares[k] += r2;
+  }
+  Mat2 inner, outer;
+  if (!shell[0].gradient(inner) || !shell[1].gradient(outer)) return true;
+  const double r2Inner = squares[0] / shell[0].w, r2Outer = squares[1] / shell[1].w;
+  L = (r2Outer * outer - r2Inner * inner) / (r2Outer - r2Inner);
+  return true;
+}
+
 // Distance from p to the segment [a, b].
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -62,6 +93,7 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
 #pragma omp parallel reduction(+ : unfitted)
   {
     std::vector<int> queue;
+    std::vector<FitPoint> points;
     std::vector<int> seen(n, -1);  // the fiber that last visited a particle (this thread's)
 #pragma omp for schedule(dynamic, 4)
     for (int f = 0; f < count; ++f) {
@@ -74,7 +106,7 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
       const Vec2 a = nb.domain.minimumImage(particles.position[members[start[f]]] - fiber.centre);
       const Vec2 b = nb.domain.minimumImage(particles.position[members[start[f + 1] - 1]] - fiber.centre);
       const double radius = std::max(kFitRadius, double(start[f + 1] - start[f])) * l0;  // fiber length N l0
-      Moments m;
+      points.clear();
       // A flood fill over the neighbour list from the fiber's particles, through the
       // particles within the fit radius of its axis; the movable ones beyond kFitInner
       // (other than the fiber's own) enter the fit.
@@ -90,10 +122,11 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
           const double d = distanceToSegment(x, a, b);
           if (d >= radius) continue;
           queue.push_back(k);
-          if (isMovable(particles.kind[k]) && particles.fiberId[k] != f && d >= inner) m.add(x, particles.velocity[k]);
+          if (isMovable(particles.kind[k]) && particles.fiberId[k] != f && d >= inner)
+            points.push_back({x, particles.velocity[k]});
         }
       }
-      out[f].fitted = m.gradient(out[f].gradient);
+      out[f].fitted = !points.empty() && extrapolatedGradient(points, out[f].gradient);
       if (!out[f].fitted) ++unfitted;
     }
   }

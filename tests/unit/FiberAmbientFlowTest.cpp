@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "core/CellGrid.h"
 #include "mps/FiberAmbientFlow.h"
@@ -22,7 +23,9 @@ struct FiberInFlow {
   Kernel kernel = makeKernel(kL0, 2.1);
   NeighbourList list;
 
-  FiberInFlow(const Mat2& G, const Vec2& u0, bool fluid = true) {
+  // disturbance(x): a velocity added to the linear flow, x from the fiber's centre.
+  template <class Disturbance>
+  FiberInFlow(const Mat2& G, const Vec2& u0, Disturbance disturbance, bool fluid = true) {
     fibers.spacing = kL0;
     Fiber f;
     f.count = 4;
@@ -39,13 +42,16 @@ struct FiberInFlow {
         if ((p - f.centre).norm() < 2.5 * kL0) continue;  // the fiber's room
         const bool wall = j == 0;
         if (!fluid && !wall) continue;
-        particles.add(p, wall ? ParticleKind::Wall : ParticleKind::Fluid, wall ? Vec2(9.0, 9.0) : Vec2(u0 + G * p));
+        particles.add(p, wall ? ParticleKind::Wall : ParticleKind::Fluid,
+                      wall ? Vec2(9.0, 9.0) : Vec2(u0 + G * p + disturbance(Vec2(p - f.centre))));
       }
     CellGrid grid;
     const double radius = 0.6 * kFitRadius * kL0;
     grid.build(particles.position, domain, radius);
     grid.findNeighbours(particles.position, domain, radius, list);
   }
+  FiberInFlow(const Mat2& G, const Vec2& u0, bool fluid = true)
+      : FiberInFlow(G, u0, [](const Vec2&) { return Vec2::Zero(); }, fluid) {}
   std::vector<AmbientFlow> fit() const {
     std::vector<AmbientFlow> out;
     fiberAmbientFlow({particles.position, list, kernel, domain}, particles, fibers, out);
@@ -61,6 +67,33 @@ TEST(FiberAmbientFlow, LinearFlowIsFittedExactlyAroundAFiber) {
   ASSERT_EQ(flow.size(), 1u);
   ASSERT_TRUE(flow[0].fitted);
   EXPECT_LT((flow[0].gradient - G).cwiseAbs().maxCoeff(), 1e-10 * G.cwiseAbs().maxCoeff());
+}
+
+// A body in a linear flow disturbs it; far off, the disturbance of a force-free body falls
+// off as 1 / rho in 2D (its stresslet, and a rotlet while it turns at another rate than the
+// fluid would turn it). Here a stresslet and a rotlet about as fast as the shear moves the
+// fluid 3 l0 from the centre: one least-squares fit over all the points reads them as a gradient off by
+// 0.28 of the shear, the two-shell extrapolation by 0.06 (the shells cut from a shaken
+// lattice around the fiber's room are not quite round).
+TEST(FiberAmbientFlow, ADisturbanceFallingOffAsOneOverRhoIsLeftOut) {
+  const double shear = 500.0, reach = 3.0 * kL0;
+  Mat2 G;
+  G << 0.0, shear, 0.0, 0.0;
+  Mat2 S;
+  S << 0.0, 1.0, 1.0, 0.0;  // strain along the diagonals, as simple shear's
+  const double strength = shear * reach * reach;
+  auto disturbance = [&](const Vec2& x) {
+    const double r2 = x.squaredNorm();
+    const Vec2 stresslet = strength * x.dot(S * x) / (r2 * r2) * x;
+    const Vec2 rotlet = 0.5 * strength / r2 * Vec2(-x.y(), x.x());
+    return Vec2(stresslet + rotlet);
+  };
+  const FiberInFlow rig(G, Vec2(0.3, -0.1), disturbance);
+  const std::vector<AmbientFlow> flow = rig.fit();
+  ASSERT_TRUE(flow[0].fitted);
+  const double error = (flow[0].gradient - G).cwiseAbs().maxCoeff() / shear;
+  std::printf("two-shell fit off by %.4f of the shear\n", error);
+  EXPECT_LT(error, 0.1);
 }
 
 TEST(FiberAmbientFlow, AFiberWithNoMovableNeighboursHasNoFit) {

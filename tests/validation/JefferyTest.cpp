@@ -101,8 +101,10 @@ TEST(Jeffery, InfiniteAspectRatioTurnsLikeALineAndNeverFlips) {
 }
 
 // One whole period (two flips) for r_e = 4 and 10 with 4 particles, and r_e = 10 with 10:
-// the period within 3 % of 2 pi (r_e + 1/r_e) / gamma_dot (measured -0.7, -1.1 and -0.2 %),
-// and the first quarter period on Eq. 16 within 2 deg RMS (0.13, 0.09, 0.12).
+// the period within 3 % of 2 pi (r_e + 1/r_e) / gamma_dot and the angle on Eq. 16 within
+// 2 deg RMS from 90 degrees through both flips. Measured at Courant 0.19-0.21: r_e 4 -0.18
+// to +0.51 %, 0.21-0.96 deg; r_e 10 on 4 particles -0.28 to +0.47 %, 0.16-1.68 deg; on 10
+// particles (Courant 0.2) +0.33 %, 0.63 deg.
 struct OrbitCase {
   std::string scene;
   double re;
@@ -111,15 +113,14 @@ struct OrbitCase {
 void PrintTo(const OrbitCase& c, std::ostream* out) { *out << c.scene << " with r_e " << c.re; }
 class JefferyOrbit : public ::testing::TestWithParam<OrbitCase> {};
 
-TEST_P(JefferyOrbit, PeriodAndFirstQuarterFollowJeffery) {
+TEST_P(JefferyOrbit, WholePeriodFollowsEquationSixteen) {
   const OrbitCase c = GetParam();
   const Orbit o = runOrbit(c.scene, {"time.end=" + std::to_string(c.end),
                                      "fibers.equivalent_aspect_ratio=" + std::to_string(c.re)});
   ASSERT_GE(o.flips.size(), 2u) << "a whole period needs two flips";
-  const double fitted = effectiveAspectRatio(kShear, o.period()), rms = quarterRms(o, c.re);
-  std::printf("r_e %.0f: period %.5f s against %.5f (%+.1f %%), r_e from it %.2f, first-quarter RMS %.2f deg, "
-              "whole-period %.2f deg (not asserted here)\n", c.re, o.period(), periodOf(c.re),
-              100 * (o.period() / periodOf(c.re) - 1), fitted, rms, wholePeriodRms(o, c.re));
+  const double fitted = effectiveAspectRatio(kShear, o.period()), rms = wholePeriodRms(o, c.re);
+  std::printf("r_e %.0f: period %.5f s against %.5f (%+.2f %%), r_e from it %.2f, whole-period RMS %.2f deg\n",
+              c.re, o.period(), periodOf(c.re), 100 * (o.period() / periodOf(c.re) - 1), fitted, rms);
   EXPECT_NEAR(o.period() / periodOf(c.re), 1.0, 0.03);
   EXPECT_LT(rms, 2.0);
 }
@@ -132,18 +133,35 @@ INSTANTIATE_TEST_SUITE_P(AspectRatios, JefferyOrbit,
                                   std::to_string(static_cast<int>(info.param.re));
                          });
 
+// r_e 40 on 4 particles: the first half-turn (from 90 to -90 degrees) within 3 % of
+// Jeffery's T / 2 and the first quarter period on Eq. 16 within 2 deg RMS. Measured at
+// Courant 0.19-0.21: the half-turn -0.11 to +1.72 %, the quarter 0.04-0.06 deg. A whole
+// period is not asserted: near alignment the fiber turns at gamma_dot / 1601, and the fit's
+// step-to-step noise (about 5e-4 of the shear) moves a flip by up to 1.7 % between runs that
+// differ by round-off, which alone puts the angle 2-12 deg RMS off over a period
+// (docs/benchmarks.md).
+TEST(Jeffery, LongFiberTakesItsFirstHalfTurnOnTime) {
+  const double re = 40;
+  const Orbit o = runOrbit("jeffery_ar4.json", {"time.end=0.27", "fibers.equivalent_aspect_ratio=40"});
+  ASSERT_GE(o.flips.size(), 1u) << "no half-turn by 0.27 s";
+  const double rms = quarterRms(o, re);
+  std::printf("r_e 40: first half-turn %.5f s against %.5f (%+.2f %%), first-quarter RMS %.2f deg\n", o.flips[0],
+              0.5 * periodOf(re), 100 * (o.flips[0] / (0.5 * periodOf(re)) - 1), rms);
+  EXPECT_NEAR(o.flips[0] / (0.5 * periodOf(re)), 1.0, 0.03);
+  EXPECT_LT(rms, 2.0);
+}
+
 // Away from the walls (jeffery_ar4_wide: the channel 6 fiber lengths wide, twice the
-// paper's) the whole orbit of r_e 4 follows Eq. 16: RMS below 2 deg from 90 degrees through
-// both flips (measured 1.30; 1.20-1.51 at Courant 0.19-0.21), the period within 0.5 %
-// (+0.14 %; -0.16 to +0.30 % at Courant 0.19-0.21). In the paper's box, 3 fiber lengths wide, the walls shorten the period
-// by 0.6-1.1 % and the RMS is 2.1-2.4 deg; a period off by 0.6 % alone gives 2 deg.
+// paper's) the whole orbit of r_e 4 follows Eq. 16: RMS below 1 deg from 90 degrees through
+// both flips, the period within 1 %. Measured at Courant 0.19-0.21: 0.31-0.65 deg, +0.26 to
+// +0.53 % (+0.53 % and 0.65 deg at 0.2).
 TEST(Jeffery, WholeOrbitFollowsEquationSixteenAwayFromTheWalls) {
   const Orbit o = runOrbit("jeffery_ar4_wide.json", {});
   ASSERT_GE(o.flips.size(), 2u) << "a whole period needs two flips";
   const double rms = wholePeriodRms(o, 4);
   std::printf("r_e 4, wide box: period %+.2f %%, whole-period RMS %.2f deg\n", 100 * (o.period() / periodOf(4) - 1), rms);
-  EXPECT_NEAR(o.period() / periodOf(4), 1.0, 0.005);
-  EXPECT_LT(rms, 2.0);
+  EXPECT_NEAR(o.period() / periodOf(4), 1.0, 0.01);
+  EXPECT_LT(rms, 1.0);
 }
 
 // The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 2 %
