@@ -95,7 +95,7 @@ TEST(Jeffery, InfiniteAspectRatioTurnsLikeALineAndNeverFlips) {
   for (std::size_t k = 0; k < o.time.size(); ++k)
     worst = std::max(worst, std::abs(o.angle[k] - std::atan2(1.0, kShear * o.time[k]) * 180 / M_PI));
   std::printf("line: largest error %.2f deg up to 0.05 s\n", worst);
-  EXPECT_LT(worst, 1.0);  // measured 0.14 deg
+  EXPECT_LT(worst, 1.0);  // measured 0.13 deg
   EXPECT_GT(*std::min_element(o.angle.begin(), o.angle.end()), 0.0);
   EXPECT_TRUE(o.flips.empty());
 }
@@ -165,7 +165,7 @@ TEST(Jeffery, WholeOrbitFollowsEquationSixteenAwayFromTheWalls) {
 }
 
 // The period does not move with the time step: r_e at Courant 0.2 and 0.6 within 2 %
-// (measured 3.97 and 3.94; 3 % apart when the step's turn took the rate at its start).
+// (measured 4.02 and 4.02; 3 % apart when the step's turn took the rate at its start).
 TEST(Jeffery, PeriodDoesNotDependOnTheTimeStep) {
   double fitted[2];
   const char* courant[2] = {"time.courant=0.2", "time.courant=0.6"};
