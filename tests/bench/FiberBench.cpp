@@ -6,6 +6,11 @@
 //  2. Cost of the rigid stage against the fluid stages with 10, 100 and 1000 fibers
 //     (4 particles each, 10 % of a periodic shear box), 20 steps each.
 // Usage: bench_fibers [aspect ratios...]   (e.g. bench_fibers 4 10 20)
+//        bench_fibers --scatter [r_e...]   (default 4 10 40; about 5 min)
+//     instead: one 4-particle fiber in jeffery_ar4.json with each r_e, at Courant 0.19,
+//     0.195, 0.2, 0.205 and 0.21 (runs that differ by round-off): the first half-turn and
+//     the period against Jeffery's, and the RMS angle error against Eq. 16 over one whole
+//     period, from 90 degrees through both flips.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -33,6 +38,24 @@ void jeffery(int n) {
               testing::jefferyQuarterRms(dir, n, kShear), period, effectiveAspectRatio(kShear, period),
               100 * (period - nominal) / nominal, s.status.c_str());
   std::filesystem::remove_all(dir);
+}
+
+void scatter(double re) {
+  const double end = 1.04 * testing::periodOf(re);  // past the second flip
+  for (const char* courant : {"0.19", "0.195", "0.2", "0.205", "0.21"}) {
+    std::filesystem::path dir;
+    const RunSummary s = testing::runSceneFile(
+        testing::sceneFile("jeffery_ar4.json"),
+        {"fibers.equivalent_aspect_ratio=" + std::to_string(re), "time.end=" + std::to_string(end),
+         "time.courant=" + std::string(courant)}, dir);
+    const testing::Orbit o = testing::readOrbit(dir / "jeffery.csv");
+    std::filesystem::remove_all(dir);
+    const double half = 0.5 * testing::periodOf(re);
+    std::printf("%6.0f %8s %8ld %10.1f %+13.2f%% %+10.2f%% %12.2f  %s\n", re, courant, s.steps, s.wallSeconds,
+                o.flips.empty() ? NAN : 100 * (o.flips[0] / half - 1),
+                o.flips.size() < 2 ? NAN : 100 * (o.period() / testing::periodOf(re) - 1),
+                o.flips.size() < 2 ? NAN : testing::wholePeriodRms(o, re), s.status.c_str());
+  }
 }
 
 void rigidCost(int fibers) {
@@ -78,6 +101,15 @@ void rigidCost(int fibers) {
 
 int main(int argc, char** argv) {
   fibermps::keepLargeBuffersInHeap();
+  if (argc > 1 && std::string(argv[1]) == "--scatter") {
+    std::vector<double> ratios;
+    for (int a = 2; a < argc; ++a) ratios.push_back(std::atof(argv[a]));
+    if (ratios.empty()) ratios = {4, 10, 40};
+    std::printf("Jeffery orbits of one 4-particle fiber, jeffery_ar4.json, shear 500 1/s\n%6s %8s %8s %10s %14s %11s %12s  %s\n",
+                "r_e", "Courant", "steps", "wall s", "half-turn err", "period err", "RMS deg", "status");
+    for (double re : ratios) scatter(re);
+    return 0;
+  }
   std::vector<int> ratios;
   for (int a = 1; a < argc; ++a) ratios.push_back(std::atoi(argv[a]));
   if (ratios.empty()) ratios = {4, 10};

@@ -9,73 +9,36 @@
 #include <cmath>
 
 #include "analysis/JefferyOrbit.h"
+#include "support/JefferyMetrics.h"
 #include "support/RunScene.h"
 
 namespace fibermps {
 namespace {
 
-using testing::readCsv;
+using testing::Orbit;
+using testing::periodOf;
+using testing::quarterRms;
+using testing::readOrbit;
 using testing::runSceneFile;
 using testing::sceneFile;
+using testing::wholePeriodRms;
 
-constexpr double kShear = 500.0;
+constexpr double kShear = testing::kJefferyShear;
 
 // Eq. 16 as the paper prints it, from phi0 = 90 degrees, for 0 < phi <= 90 degrees.
 double jefferyDegrees(double r, double t) {
   const double theta = -kShear * r * t / (r * r + 1) + M_PI / 2;
   return std::atan(std::tan(theta) / r) * 180 / M_PI;
 }
-double periodOf(double r) { return 2 * M_PI * (r + 1 / r) / kShear; }
-
-struct Orbit {
-  std::vector<double> time, angle;  // degrees, continuous
-  std::vector<double> flips;        // times it passes 90 - 180 k degrees, k = 1, 2, ...
-  double period() const {           // from the first to the last flip (two flips are T/2 apart)
-    return flips.size() < 2 ? 0.0 : 2 * (flips.back() - flips.front()) / static_cast<double>(flips.size() - 1);
-  }
-};
-
 Orbit runOrbit(const std::string& scene, const std::vector<std::string>& overrides) {
   std::filesystem::path dir;
   const RunSummary s = runSceneFile(sceneFile(scene), overrides, dir);
   EXPECT_EQ(s.status, "ok") << s.message;
-  const testing::Csv csv = readCsv(dir / "jeffery.csv");
-  Orbit o;
-  o.time = csv.column("time");
-  o.angle = csv.column("angle_deg_0");
-  for (std::size_t k = 1; k < o.time.size(); ++k) {
-    const double target = 90.0 - 180.0 * static_cast<double>(o.flips.size() + 1);
-    if (o.angle[k - 1] > target && o.angle[k] <= target)
-      o.flips.push_back(o.time[k - 1] + (o.time[k] - o.time[k - 1]) * (o.angle[k - 1] - target) /
-                                            (o.angle[k - 1] - o.angle[k]));
-  }
+  const Orbit o = readOrbit(dir / "jeffery.csv");
   std::filesystem::remove_all(dir);
   std::printf("%s %s: %zu flips, period %.5f s, %ld steps, %.1f s\n", scene.c_str(),
               overrides.empty() ? "" : overrides.back().c_str(), o.flips.size(), o.period(), s.steps, s.wallSeconds);
   return o;
-}
-
-// RMS of the angle against Eq. 16 continued through its flips, over the samples from t = 0
-// while keep(k) holds: each error taken modulo 180 degrees, as the fiber's direction is.
-template <class Keep>
-double rmsOnEquationSixteen(const Orbit& o, double r, Keep keep) {
-  double sum = 0.0;
-  long count = 0;
-  for (std::size_t k = 0; k < o.time.size() && keep(k); ++k, ++count) {
-    const double theta = -kShear * r * o.time[k] / (r * r + 1) + M_PI / 2;
-    const double exact = std::atan2(std::sin(theta), r * std::cos(theta)) * 180 / M_PI;
-    sum += std::pow(std::remainder(o.angle[k] - exact, 180.0), 2);
-  }
-  return std::sqrt(sum / std::max(count, 1L));
-}
-// The first quarter period, from 90 degrees down to 0.
-double quarterRms(const Orbit& o, double r) {
-  return rmsOnEquationSixteen(o, r, [&](std::size_t k) { return o.time[k] <= 0.25 * periodOf(r) && o.angle[k] >= 0; });
-}
-// One whole period, from 90 degrees to the second flip.
-double wholePeriodRms(const Orbit& o, double r) {
-  const double end = o.flips.size() >= 2 ? o.flips[1] : 0.0;
-  return rmsOnEquationSixteen(o, r, [&](std::size_t k) { return o.time[k] <= end; });
 }
 
 }  // namespace
