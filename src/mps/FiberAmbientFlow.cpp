@@ -126,7 +126,7 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
             points.push_back({x, particles.velocity[k]});
         }
       }
-      out[f].fitted = !points.empty() && extrapolatedGradient(points, out[f].gradient);
+      out[f].fitted = extrapolatedGradient(points, out[f].gradient);
       if (!out[f].fitted) ++unfitted;
     }
   }

@@ -35,7 +35,7 @@ void jeffery(int n) {
   const double period = s.jefferyPeriods.empty() ? 0.0 : s.jefferyPeriods[0];
   const double nominal = 2 * M_PI * (n + 1.0 / n) / kShear;
   std::printf("%6d %8ld %10.1f %10.2f %10.4f %8.2f %12.1f%%  %s\n", n, s.steps, s.wallSeconds,
-              testing::jefferyQuarterRms(dir, n, kShear), period, effectiveAspectRatio(kShear, period),
+              testing::quarterRms(testing::readOrbit(dir / "jeffery.csv"), n), period, effectiveAspectRatio(kShear, period),
               100 * (period - nominal) / nominal, s.status.c_str());
   std::filesystem::remove_all(dir);
 }

@@ -107,7 +107,7 @@ std::vector<Case> cases(bool longRuns) {
   for (int n : {4, 10}) {
     const std::string aspect = std::to_string(n);
     Case jeffery{"jeffery" + aspect, "jeffery_ar" + aspect + ".json", "RMS angle, degrees", {}, nullptr, {}};
-    jeffery.error = [n](const std::filesystem::path& dir) { return testing::jefferyQuarterRms(dir, n, 500.0); };
+    jeffery.error = [n](const std::filesystem::path& dir) { return testing::quarterRms(testing::readOrbit(dir / "jeffery.csv"), n); };
     jeffery.settings = {
         {"default", "Courant 0.2, CG", {}, true},
         {"courant", "Courant 0.1", {"time.courant=0.1"}},

@@ -2,12 +2,10 @@
 // Jeffery-orbit figures of a run folder with jeffery.csv (scenes/jeffery_ar*.json), shared
 // by the Jeffery tests, the fiber benchmark and the sweep. Eq. 16 is written here from the
 // formula, so that the checks do not lean on the tracker's own copy.
-#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <vector>
 
-#include "analysis/JefferyOrbit.h"
 #include "support/RunScene.h"
 
 namespace fibermps::testing {
@@ -41,9 +39,9 @@ inline Orbit readOrbit(const std::filesystem::path& csvPath) {
   return o;
 }
 
-
 // RMS of the angle against Eq. 16 continued through its flips, over the samples from t = 0
 // while keep(k) holds: each error taken modulo 180 degrees, as the fiber's direction is.
+// NaN when no sample is kept.
 template <class Keep>
 inline double rmsOnEquationSixteen(const Orbit& o, double r, Keep keep) {
   double sum = 0.0;
@@ -53,7 +51,7 @@ inline double rmsOnEquationSixteen(const Orbit& o, double r, Keep keep) {
     const double exact = std::atan2(std::sin(theta), r * std::cos(theta)) * 180 / M_PI;
     sum += std::pow(std::remainder(o.angle[k] - exact, 180.0), 2);
   }
-  return std::sqrt(sum / std::max(count, 1L));
+  return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : NAN;
 }
 // The first quarter period, from 90 degrees down to 0.
 inline double quarterRms(const Orbit& o, double r) {
@@ -63,20 +61,6 @@ inline double quarterRms(const Orbit& o, double r) {
 inline double wholePeriodRms(const Orbit& o, double r) {
   const double end = o.flips.size() >= 2 ? o.flips[1] : 0.0;
   return rmsOnEquationSixteen(o, r, [&](std::size_t k) { return o.time[k] <= end; });
-}
-
-
-// RMS of fiber 0's angle against Eq. 16 with r = n, from 90 degrees, over the first
-// quarter period (90 degrees down to 0), in degrees.
-inline double jefferyQuarterRms(const std::filesystem::path& dir, int n, double shearRate) {
-  const Csv csv = readCsv(dir / "jeffery.csv");
-  const auto t = csv.column("time"), phi = csv.column("angle_deg_0");
-  const double quarter = 0.25 * 2 * M_PI * (n + 1.0 / n) / shearRate;
-  double sum = 0.0;
-  long count = 0;
-  for (std::size_t k = 0; k < t.size() && phi[k] >= 0 && t[k] <= quarter; ++k, ++count)
-    sum += std::pow(phi[k] - jefferyAngle(n, shearRate, M_PI / 2, t[k]) * 180 / M_PI, 2);
-  return count ? std::sqrt(sum / count) : NAN;
 }
 
 }  // namespace fibermps::testing
