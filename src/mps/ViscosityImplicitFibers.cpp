@@ -159,45 +159,29 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     layerSolution_.row(fiberBase + f) = fiber.velocity.transpose();
     rotation_[f] = fiber.angularVelocity;
   }
-  // Pair terms: each pair once (from its lower index, or from the movable side of a wall),
-  // gathered in parallel in particle order, the blocks told apart by their index ranges:
-  // K (row, col < layer), Bx (row < layer, col = layer + f), By (row < layer,
-  // col = layer + fiberCount + f), D (row = layer + f, col = layer + g). A wall's velocity
-  // goes to the right-hand side of i's own unknowns: a fluid particle's rows directly, a
-  // fiber's through fiberWallRight_ (the particles of one fiber may be in different
-  // threads' blocks).
-  const auto addPair = [&](const EndPoint& a, const EndPoint* e, double weight, std::vector<MatrixEntry>& out) {
-    // |a - e|^2 summed over x and y: layer terms are the same in both components.
-    const int la[2] = {a.layer, e ? e->layer : -1};
-    const double sign[2] = {1.0, -1.0};
-    for (int p = 0; p < 2; ++p)
-      for (int q = 0; q < 2; ++q)
-        if (la[p] >= 0 && la[q] >= 0) out.emplace_back(la[p], la[q], weight * sign[p] * sign[q]);
-    const int ro[2] = {a.rotation, e ? e->rotation : -1};
-    const Vec2 arm[2] = {a.arm, e ? Vec2(-e->arm) : Vec2::Zero()};  // signed by the pair's side
-    for (int p = 0; p < 2; ++p) {
-      if (ro[p] < 0) continue;
-      for (int q = 0; q < 2; ++q) {
-        if (la[q] >= 0) {
-          out.emplace_back(la[q], layer + ro[p], weight * sign[q] * arm[p].x());
-          out.emplace_back(la[q], layer + fiberCount + ro[p], weight * sign[q] * arm[p].y());
-        }
-        if (ro[q] >= 0) out.emplace_back(layer + ro[p], layer + ro[q], weight * arm[p].dot(arm[q]));
-      }
-    }
-  };
+  // Pair terms, gathered in parallel in particle order, the blocks told apart by their
+  // index ranges: K (row, col < layer), Bx (row < layer, col = layer + f), By (row < layer,
+  // col = layer + fiberCount + f), D (row = layer + f, col = layer + g). Each particle i
+  // writes the rows of its own end point a: for a pair (a, e) of weight w, the square
+  // w |a - e|^2 gives a's rows -w times e's coefficients (e's side writes the mirror
+  // entries when it visits i) and +w times a's own, which only depend on the sum of i's
+  // weights, so they are one entry per row and particle, not one per pair. A wall's
+  // velocity goes to the right-hand side of i's own unknowns: a fluid particle's rows
+  // directly, a fiber's through fiberWallRight_ (the particles of one fiber may be in
+  // different threads' blocks).
   fiberWallRight_.assign(n, {0.0, 0.0, 0.0});
   produceRows(n, rowBuffers_, [&](int i, std::vector<MatrixEntry>& out) {
     if (!isMovable(particles.kind[i])) return;
+    const EndPoint a = endPoint(i);
+    const int rotationX = layer + a.rotation, rotationY = layer + fiberCount + a.rotation;
+    double own = 0.0;  // the sum of i's pair weights
     forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double, double w) {
-      const bool wall = !isMovable(particles.kind[j]);
-      if (!wall && j < i) return;
       if (particles.fiberId[i] >= 0 && particles.fiberId[i] == particles.fiberId[j]) return;  // rigid
+      const bool wall = !isMovable(particles.kind[j]);
       const double weight = c * w * (wall ? noSlipFactor(particles, j, r, nb.kernel.l0) : 1.0);
       if (weight == 0.0) return;
-      const EndPoint a = endPoint(i);
+      own += weight;
       if (wall) {
-        addPair(a, nullptr, weight, out);
         const Vec2 right = weight * particles.velocity[j];  // times a's coefficients
         if (particles.kind[i] == ParticleKind::Fluid) {
           layerRhs_(a.layer, 0) += right.x();
@@ -211,8 +195,21 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
         return;
       }
       const EndPoint e = endPoint(j);
-      addPair(a, &e, weight, out);
+      out.emplace_back(a.layer, e.layer, -weight);
+      if (e.rotation >= 0) {
+        out.emplace_back(a.layer, layer + e.rotation, -weight * e.arm.x());
+        out.emplace_back(a.layer, layer + fiberCount + e.rotation, -weight * e.arm.y());
+      }
+      // (e's layer against a's rotation is in e's rows: Bx and By hold layer rows only.)
+      if (a.rotation >= 0 && e.rotation >= 0) out.emplace_back(rotationX, layer + e.rotation, -weight * a.arm.dot(e.arm));
     });
+    if (own == 0.0) return;
+    out.emplace_back(a.layer, a.layer, own);
+    if (a.rotation >= 0) {
+      out.emplace_back(a.layer, rotationX, own * a.arm.x());
+      out.emplace_back(a.layer, rotationY, own * a.arm.y());
+      out.emplace_back(rotationX, rotationX, own * a.arm.squaredNorm());
+    }
   });
   for (int i = 0; i < n; ++i) {
     if (particles.kind[i] != ParticleKind::Fiber) continue;
