@@ -26,7 +26,7 @@ fibermps_test(core_test LABEL unit
 fibermps_test(mps_test LABEL unit
   SOURCES unit/OperatorsTest.cpp unit/PressurePoissonTest.cpp unit/InflowEmitterTest.cpp unit/WallMotionTest.cpp
           unit/FreeSurfaceTest.cpp unit/ViscosityImplicitTest.cpp unit/DirectSolverTest.cpp unit/AutoSolverTest.cpp
-          unit/SparseAssemblyTest.cpp unit/VelocityGradientTest.cpp unit/FiberAmbientFlowTest.cpp
+          unit/SparseAssemblyTest.cpp unit/VelocityGradientTest.cpp unit/FiberAmbientFlowTest.cpp unit/ViscousTermTest.cpp
           unit/ParticleShiftingTest.cpp unit/UnknownSetTest.cpp
   LIBS fibermps_mps)
 fibermps_test(scene_test LABEL unit

@@ -31,7 +31,7 @@ void noteMethod(std::vector<std::string>& methods, const char* method) {
 FluidSolver::FluidSolver(ParticleSet& particles, const Domain& domain, const Kernel& kernel,
                          const SolverSettings& settings)
     : particles_(particles), domain_(domain), kernel_(kernel), settings_(settings),
-      implicitViscosity_(viscousSolverOptions(settings)),
+      implicitViscosity_(viscousSolverOptions(settings), settings.fluid.viscousTerm),
       stokesPressure_({settings.fluid.stokesIterations, settings.fluid.stokesRelaxation, settings.fluid.stokesTolerance}),
       wallMotion_(particles, settings.reciprocatingWalls) {
   // The list is built at r^k and reused at r*: the skin covers what two particles can

@@ -1,13 +1,15 @@
 #include "mps/ViscosityImplicit.h"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 #include "mps/NoSlip.h"
 
 namespace fibermps {
 
-ImplicitViscosity::ImplicitViscosity(const LinearSolverOptions& solver)
-    : solver_(makeLinearSolver(solver)), tolerance_(solver.tolerance) {}
+ImplicitViscosity::ImplicitViscosity(const LinearSolverOptions& solver, ViscousTerm term)
+    : solver_(makeLinearSolver(solver)), tolerance_(solver.tolerance), term_(term) {}
 
 void ImplicitViscosity::loosen(double tolerance) { solver_->setTolerance(std::max(tolerance, tolerance_)); }
 
@@ -16,6 +18,8 @@ void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourho
   dt_ = dt;
   matrixSolved_ = false;
   assembledFibers_ = fibers_ && !fibers_->empty() ? fibers_ : nullptr;
+  if (assembledFibers_ && term_ == ViscousTerm::Stress)
+    throw std::logic_error("implicit viscosity: the stress term is not available with fibers");
   if (assembledFibers_)
     assembleWithFibers(particles, nb, nu, gravity);
   else
@@ -57,6 +61,10 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
   const double c = dt_ * nu * 2.0 * Kernel::dim / (nb.kernel.lambda * nb.kernel.n0);
   layerRhs_.resize(m, 2);
   layerSolution_.resize(m, 2);
+  if (term_ == ViscousTerm::Stress) {
+    assembleStress(particles, nb, c, gravity);
+    return;
+  }
   produceRows(m, rowBuffers_, [&](int row, std::vector<MatrixEntry>& out) {
     const int i = particleOf_[row];
     double diagonal = 1.0;
@@ -79,13 +87,54 @@ void ImplicitViscosity::assembleFluid(const ParticleSet& particles, const Neighb
   assembleSparse(rowBuffers_, m, m, matrix_, assembly_);
 }
 
+// Both components in one system of 2m rows (x rows, then y rows): each neighbour j adds
+// the 2x2 block a (4 e e^T), e the unit vector from i to j and a = c w (times the no-slip
+// factor for a wall), so the matrix is the identity plus a sum of positive semidefinite
+// pair terms: symmetric positive definite.
+void ImplicitViscosity::assembleStress(const ParticleSet& particles, const Neighbourhood& nb, double c,
+                                       const Vec2& gravity) {
+  const int m = static_cast<int>(particleOf_.size());
+  produceRows(m, rowBuffers_, [&](int row, std::vector<MatrixEntry>& out) {
+    const int i = particleOf_[row];
+    Mat2 diagonal = Mat2::Identity();
+    Vec2 rhs = particles.velocity[i] + dt_ * gravity;
+    forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double r2, double w) {
+      const int col = unknownOf_[j];
+      const double a = c * w * (col >= 0 ? 1.0 : noSlipFactor(particles, j, r, nb.kernel.l0));
+      const Mat2 block = (4.0 * a / r2) * (r * r.transpose());
+      diagonal += block;
+      if (col < 0) {  // wall: prescribed velocity
+        rhs += block * particles.velocity[j];
+        return;
+      }
+      for (int p = 0; p < 2; ++p)
+        for (int q = 0; q < 2; ++q) out.emplace_back(p * m + row, q * m + col, -block(p, q));
+    });
+    for (int p = 0; p < 2; ++p)
+      for (int q = 0; q < 2; ++q) out.emplace_back(p * m + row, q * m + row, diagonal(p, q));
+    layerRhs_.row(row) = rhs.transpose();
+    layerSolution_.row(row) = particles.velocity[i].transpose();
+  }, 4 * (nb.list.index.size() + static_cast<std::size_t>(m)));
+  assembleSparse(rowBuffers_, 2 * m, 2 * m, matrix_, assembly_);
+}
+
 ImplicitViscosityReport ImplicitViscosity::solveFluid(ParticleSet& particles, const std::vector<Vec2>* extra) {
   const int m = static_cast<int>(particleOf_.size());
   ImplicitViscosityReport report;
   layerB_ = layerRhs_;
   if (extra)
     for (int row = 0; row < m; ++row) layerB_.row(row) += dt_ * (*extra)[particleOf_[row]].transpose();
-  const SolveReport r = solver_->solveColumns(matrix_, layerB_, layerSolution_, matrixSolved_);
+  SolveReport r;
+  if (term_ == ViscousTerm::Stress) {  // both components in one system
+    Eigen::MatrixXd b(2 * m, 1), x(2 * m, 1);
+    b << layerB_.col(0), layerB_.col(1);
+    x << layerSolution_.col(0), layerSolution_.col(1);
+    r = solver_->solveColumns(matrix_, b, x, matrixSolved_);
+    layerSolution_.col(0) = x.col(0).head(m);
+    layerSolution_.col(1) = x.col(0).tail(m);
+  } else {
+    r = solver_->solveColumns(matrix_, layerB_, layerSolution_, matrixSolved_);
+  }
   report.method = solver_->methodFor(matrix_.rows());
   matrixSolved_ = true;
   report.iterations = r.iterations;

@@ -2,7 +2,8 @@
 // Predictor with implicit viscosity: (I - dt nu <lap>) u* = u^k + dt g over the movable
 // particles, walls entering with their prescribed velocity on the right-hand side, so
 // the matrix is symmetric, strictly diagonally dominant and positive definite; the two
-// components are solved by the scene's linear solver (linear/LinearSolver.h). Then r* = r + dt u*. Unlike the
+// components are solved by the scene's linear solver (with the pair term along each
+// pair, fluid.viscous_term "stress", as one system of both) (linear/LinearSolver.h). Then r* = r + dt u*. Unlike the
 // explicit scheme it has no viscous time-step limit (dt nu / l0^2 can be in the hundreds).
 //
 // assemble() builds the matrix and the fixed part of the right-hand side once per step;
@@ -27,6 +28,7 @@
 #include "core/ParticleSet.h"
 #include "linear/LinearSolver.h"
 #include "mps/Operators.h"
+#include "mps/SolverChoices.h"
 #include "mps/UnknownSet.h"
 #include "linear/SparseAssembly.h"
 
@@ -44,7 +46,9 @@ class ImplicitViscosity {
  public:
   // An iterative solver is warm-started from the last solution; a direct one factors each
   // assembled matrix once for both components and every solve of a step.
-  explicit ImplicitViscosity(const LinearSolverOptions& solver);
+  // term: the Laplacian, or the pair term along each pair (mps/SolverChoices.h), which
+  // couples the components: one system of both (scenes without fibers only).
+  explicit ImplicitViscosity(const LinearSolverOptions& solver, ViscousTerm term = ViscousTerm::Laplacian);
   // The system at the particles' current positions; u^k is particles.velocity.
   void assemble(const ParticleSet& particles, const Neighbourhood& nb, double nu, const Vec2& gravity,
                 double dt);
@@ -72,6 +76,7 @@ class ImplicitViscosity {
 
  private:
   void assembleFluid(const ParticleSet& particles, const Neighbourhood& nb, double nu, const Vec2& gravity);
+  void assembleStress(const ParticleSet& particles, const Neighbourhood& nb, double c, const Vec2& gravity);
   void assembleWithFibers(const ParticleSet& particles, const Neighbourhood& nb, double nu,
                           const Vec2& gravity);
   ImplicitViscosityReport solveFluid(ParticleSet& particles, const std::vector<Vec2>* extraAcceleration);
@@ -89,6 +94,7 @@ class ImplicitViscosity {
 
   std::unique_ptr<LinearSolver> solver_;
   double tolerance_;  // the solver's own relative residual
+  ViscousTerm term_;
   std::vector<int> unknownOf_, particleOf_;
   UnknownSet unknowns_;  // particleOf_'s particles, for the solver's kept setup
   MatrixEntries triplets_;  // with fibers: the mass terms, ahead of the pair rows

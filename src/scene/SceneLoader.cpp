@@ -248,6 +248,11 @@ Scene readScene(const json& root, SceneErrors& errors, std::vector<SceneKey>* ke
   s.fluid.viscosityScheme = fluid.choiceOf<ViscosityScheme>(
       "viscosity_scheme", defaults.fluid.viscosityScheme,
       {{"auto", ViscosityScheme::Auto}, {"explicit", ViscosityScheme::Explicit}, {"implicit", ViscosityScheme::Implicit}});
+  s.fluid.viscousTerm = fluid.choiceOf<ViscousTerm>("viscous_term", defaults.fluid.viscousTerm,
+                                                     {{"laplacian", ViscousTerm::Laplacian}, {"stress", ViscousTerm::Stress}});
+  if (s.fluid.viscousTerm == ViscousTerm::Stress && s.fluid.viscosityScheme != ViscosityScheme::Implicit)
+    fluid.error("viscous_term", std::string("\"stress\" needs fluid.viscosity_scheme \"implicit\", found \"") +
+                                    nameOf(s.fluid.viscosityScheme) + "\"");
   s.fluid.viscositySolver = solverChoice(fluid, "viscosity_solver", defaults.fluid.viscositySolver);
   s.fluid.stokesIterations = static_cast<int>(fluid.integer("stokes_iterations", defaults.fluid.stokesIterations, 0, 50));
   s.fluid.stokesRelaxation = fluid.number("stokes_relaxation", defaults.fluid.stokesRelaxation, Range::leftOpen(0.0, 2.0));
@@ -268,6 +273,9 @@ Scene readScene(const json& root, SceneErrors& errors, std::vector<SceneKey>* ke
 
   s.gravity = top.vector2("gravity", Vec2::Zero());
   readFibers(top, scene.fibers);
+  if (s.fluid.viscousTerm == ViscousTerm::Stress && scene.fibers.present)
+    fluid.error("viscous_term", "\"stress\" is not available in a scene with fibers (their rigid solve holds one matrix "
+                                "for both velocity components), use \"laplacian\"");
   s.fiberDensity = scene.fibers.density;
 
   if (std::optional<JsonNode> section = top.optionalObject("inflow")) {

@@ -110,9 +110,9 @@ TEST(StraightPath, FountainFlowNearTheFront) {
 
 // The resin 1-4 mm behind the front, counted as the front crosses x = 15, 20, 25, 30 and
 // 35 mm (support/FrontDensity.h), against issue 28's bound: within 5 % of dense resin.
-// Disabled because it misses: 89.6, 81.7, 75.0, 83.3 and 72.9 % (72.9-89.6 % of the 240
-// a dense band holds); with fluid.shifting 1, 84.6-88.8 %. Run it with
-// --gtest_also_run_disabled_tests.
+// Disabled because it misses: 90.0, 86.7, 89.6, 84.2 and 85.8 % of the 240 a dense band
+// holds (84-92 % at Courant 0.19-0.21; 65-92 % with the Laplacian viscous term). Run it
+// with --gtest_also_run_disabled_tests.
 TEST(StraightPath, DISABLED_ResinBehindTheFrontIsDense) {
   LoadedScene scene = loadSceneFile(testing::sceneFile("straight_path.json"), {"time.end=0.08"});
   ASSERT_TRUE(scene.ok());
