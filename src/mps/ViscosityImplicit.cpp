@@ -1,7 +1,6 @@
 #include "mps/ViscosityImplicit.h"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
 
 #include "mps/NoSlip.h"
