@@ -2,9 +2,10 @@
 // Predictor with implicit viscosity: (I - dt nu <lap>) u* = u^k + dt g over the movable
 // particles, walls entering with their prescribed velocity on the right-hand side, so
 // the matrix is symmetric, strictly diagonally dominant and positive definite; the two
-// components are solved by the scene's linear solver (with the pair term along each
-// pair, fluid.viscous_term "stress", as one system of both) (linear/LinearSolver.h). Then r* = r + dt u*. Unlike the
-// explicit scheme it has no viscous time-step limit (dt nu / l0^2 can be in the hundreds).
+// components are solved by the scene's linear solver (linear/LinearSolver.h), with the
+// pair term of fluid.viscous_term "stress" as one system of both. Then r* = r + dt u*.
+// Unlike the explicit scheme it has no viscous time-step limit (dt nu / l0^2 can be in the
+// hundreds).
 //
 // assemble() builds the matrix and the fixed part of the right-hand side once per step;
 // solve() may then be called many times with different extra accelerations (the Stokes
