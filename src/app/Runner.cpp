@@ -156,6 +156,7 @@ class RunLoop {
     summary_.endTime = end_;
     for (int k = 0; k < kParticleKindCount; ++k) summary_.particleCounts[k] = particles_.count(ParticleKind(k));
     summary_.viscosityScheme = nameOf(scene_.solver.fluid.viscosityScheme);
+    summary_.viscousTerm = nameOf(scene_.solver.fluid.viscousTerm);
     summary_.pressureSolver = nameOf(scene_.solver.pressure.solver);
     summary_.checkpointEvery = options_.checkpointEvery;
     summary_.stages = stageList(simulation_, observers_);

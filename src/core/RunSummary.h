@@ -23,6 +23,7 @@ struct RunSummary {
   std::vector<std::pair<std::string, double>> stageSeconds;
   std::vector<std::string> stages;  // stages built for this scene, in step order
   std::string viscosityScheme;     // as the scene asked: auto, explicit or implicit
+  std::string viscousTerm;         // laplacian or stress (implicit steps)
   long explicitViscositySteps = 0;  // which ran
   long implicitViscositySteps = 0;
   double viscosityIterationsMean = 0.0;  // CG iterations per implicit step (both components)

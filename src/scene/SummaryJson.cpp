@@ -30,6 +30,7 @@ std::string summaryToJson(const RunSummary& s) {
   for (const auto& [name, seconds] : s.stageSeconds) stages[name] = seconds;
   j["stage_seconds"] = stages;
   j["viscosity_scheme"] = s.viscosityScheme;
+  j["viscous_term"] = s.viscousTerm;
   j["viscosity_steps"] = {{"explicit", s.explicitViscositySteps}, {"implicit", s.implicitViscositySteps}};
   j["viscosity_iterations_mean"] = s.viscosityIterationsMean;
   j["viscosity_methods"] = s.viscosityMethods;
