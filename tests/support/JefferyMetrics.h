@@ -39,6 +39,13 @@ inline Orbit readOrbit(const std::filesystem::path& csvPath) {
   return o;
 }
 
+// Eq. 16 from 90 degrees at time t, in degrees, continued through its flips (90 at t = 0,
+// then down through 0 to -90 at T / 2, and on).
+inline double equationSixteenDegrees(double r, double t) {
+  const double theta = -kJefferyShear * r * t / (r * r + 1) + M_PI / 2;
+  return std::atan2(std::sin(theta), r * std::cos(theta)) * 180 / M_PI;
+}
+
 // RMS of the angle against Eq. 16 continued through its flips, over the samples from t = 0
 // while keep(k) holds: each error taken modulo 180 degrees, as the fiber's direction is.
 // NaN when no sample is kept.
@@ -46,11 +53,8 @@ template <class Keep>
 inline double rmsOnEquationSixteen(const Orbit& o, double r, Keep keep) {
   double sum = 0.0;
   long count = 0;
-  for (std::size_t k = 0; k < o.time.size() && keep(k); ++k, ++count) {
-    const double theta = -kJefferyShear * r * o.time[k] / (r * r + 1) + M_PI / 2;
-    const double exact = std::atan2(std::sin(theta), r * std::cos(theta)) * 180 / M_PI;
-    sum += std::pow(std::remainder(o.angle[k] - exact, 180.0), 2);
-  }
+  for (std::size_t k = 0; k < o.time.size() && keep(k); ++k, ++count)
+    sum += std::pow(std::remainder(o.angle[k] - equationSixteenDegrees(r, o.time[k]), 180.0), 2);
   return count > 0 ? std::sqrt(sum / static_cast<double>(count)) : NAN;
 }
 // The first quarter period, from 90 degrees down to 0.

@@ -1,8 +1,8 @@
 // One rigid fiber in shear at 500 1/s (paper 4.1, Fig. 9-10) against Jeffery's equation for
 // the r_e the scene sets: the orbit's period, its angle over the first quarter period, the
 // line (r_e infinite) that never flips, and the period's independence of the time step.
-// Eq. 16 is written here again from the formula so that the check does not lean on the
-// tracker's own copy.
+// Eq. 16 is written again from the formula in support/JefferyMetrics.h, so that the check
+// does not lean on the tracker's own copy.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -27,11 +27,6 @@ using testing::wholePeriodRms;
 
 constexpr double kShear = testing::kJefferyShear;
 
-// Eq. 16 as the paper prints it, from phi0 = 90 degrees, for 0 < phi <= 90 degrees.
-double jefferyDegrees(double r, double t) {
-  const double theta = -kShear * r * t / (r * r + 1) + M_PI / 2;
-  return std::atan(std::tan(theta) / r) * 180 / M_PI;
-}
 Orbit runOrbit(const std::string& scene, const std::vector<std::string>& overrides) {
   std::filesystem::path dir;
   const RunSummary s = runSceneFile(sceneFile(scene), overrides, dir);
@@ -47,7 +42,7 @@ Orbit runOrbit(const std::string& scene, const std::vector<std::string>& overrid
 
 TEST(Jeffery, EquationSixteenHelperMatchesTheTracker) {
   for (double t : {0.0, 0.003, 0.01, 0.013})
-    EXPECT_NEAR(jefferyAngle(4, kShear, M_PI / 2, t) * 180 / M_PI, jefferyDegrees(4, t), 1e-9);
+    EXPECT_NEAR(jefferyAngle(4, kShear, M_PI / 2, t) * 180 / M_PI, testing::equationSixteenDegrees(4, t), 1e-9);
   // Period of 2 pi (r + 1/r) / gamma_dot back to r.
   EXPECT_NEAR(effectiveAspectRatio(kShear, periodOf(10)), 10.0, 1e-9);
 }
