@@ -1,7 +1,6 @@
 #include "mps/ViscosityImplicit.h"
 
 #include <algorithm>
-#include <stdexcept>
 
 #include "mps/NoSlip.h"
 
@@ -17,8 +16,6 @@ void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourho
   dt_ = dt;
   matrixSolved_ = false;
   assembledFibers_ = fibers_ && !fibers_->empty() ? fibers_ : nullptr;
-  if (assembledFibers_ && term_ == ViscousTerm::Stress)
-    throw std::logic_error("implicit viscosity: the stress term is not available with fibers");
   if (assembledFibers_)
     assembleWithFibers(particles, nb, nu, gravity);
   else

@@ -15,9 +15,10 @@
 // are v + omega x d of three unknowns per fiber, and the system is the Galerkin restriction
 // P^T A P of the mass-weighted one (still symmetric positive definite), so the resin
 // feels the fiber as a rigid body. The fiber's own turning is set after the step by
-// Jeffery's equation (rigid/FiberCoupler.h). Only the rotations couple x and y: a direct
-// solver factors the one matrix K of both layers and iterates on the rotations
-// (ViscosityImplicitFibers.cpp); an iterative one gets the whole matrix.
+// Jeffery's equation (rigid/FiberCoupler.h). With the Laplacian only the rotations couple x
+// and y: a direct solver factors the one matrix K of both layers and iterates on the
+// rotations (ViscosityImplicitFibers.cpp); an iterative one gets the whole matrix. The pair
+// term couples them everywhere: every solver gets the whole matrix.
 #include <array>
 #include <vector>
 
@@ -48,7 +49,7 @@ class ImplicitViscosity {
   // An iterative solver is warm-started from the last solution; a direct one factors each
   // assembled matrix once for both components and every solve of a step.
   // term: the Laplacian, or the pair term along each pair (mps/SolverChoices.h), which
-  // couples the components: one system of both (scenes without fibers only).
+  // couples the components: one system of both.
   explicit ImplicitViscosity(const LinearSolverOptions& solver, ViscousTerm term = ViscousTerm::Laplacian);
   // The system at the particles' current positions; u^k is particles.velocity.
   void assemble(const ParticleSet& particles, const Neighbourhood& nb, double nu, const Vec2& gravity,

@@ -2,10 +2,12 @@
 // Unknowns: (u_x, u_y) of each movable non-fiber particle and (v_x, v_y, omega) of each
 // fiber. Every neighbour pair (i, j) adds c w beta |a_i - a_j|^2 to the dissipation, where
 // a is the particle's velocity: its own for fluid, the fiber's rigid velocity at the
-// particle for a fiber particle, the prescribed velocity for a wall. The matrix is the mass
-// term plus the sum of these squares, so it is symmetric positive definite by construction.
+// particle for a fiber particle, the prescribed velocity for a wall (with the pair term,
+// fluid.viscous_term "stress": 4 c w beta (e_ij . (a_i - a_j))^2, e_ij the pair's unit
+// vector). The matrix is the mass term plus the sum of these squares, so it is symmetric
+// positive definite by construction.
 //
-// Only the rotations couple x and y. With the unknowns as [x layer, y layer, rotations]
+// With the Laplacian only the rotations couple x and y. With the unknowns as [x layer, y layer, rotations]
 // (a layer: the fluid particles' component, then the fibers' translation) the matrix is
 //   [ K    0    Bx ]
 //   [ 0    K    By ]     one K for both layers
@@ -139,11 +141,17 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   rotationRhs_.setZero(fiberCount);
   rotation_.resize(fiberCount);
   triplets_.clear();
-  // Mass terms and right-hand sides (per unit volume l0^2 x depth).
+  // Mass terms (in the stress term's whole system a layer's mass sits in both its rows)
+  // and right-hand sides (per unit volume l0^2 x depth).
+  const bool stress = term_ == ViscousTerm::Stress;
+  const auto addMass = [&](int row, double mass) {
+    triplets_.emplace_back(row, row, mass);
+    if (stress) triplets_.emplace_back(layer + row, layer + row, mass);
+  };
   for (int row = 0; row < fiberBase; ++row) {
     const int i = particleOf_[row];
     const Vec2 rhs = particles.velocity[i] + dt * gravity;
-    triplets_.emplace_back(row, row, rho);
+    addMass(row, rho);
     layerRhs_.row(row) = rho * rhs.transpose();
     layerSolution_.row(row) = particles.velocity[i].transpose();
   }
@@ -151,13 +159,82 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
     const Fiber& fiber = fibers.fibers[f];
     const double mass = rhoFiber * fiber.count;
     const double inertia = fibers.inertia(fiber) / (nb.kernel.l0 * nb.kernel.l0);
-    triplets_.emplace_back(fiberBase + f, fiberBase + f, mass);
-    triplets_.emplace_back(layer + f, layer + f, inertia);  // D, see below
+    addMass(fiberBase + f, mass);
+    const int rotationRow = (stress ? 2 * layer : layer) + f;  // D, see below
+    triplets_.emplace_back(rotationRow, rotationRow, inertia);
     const Vec2 fiberGravity = gravity + fiberGravity_;
     layerRhs_.row(fiberBase + f) = mass * (fiber.velocity + dt * fiberGravity).transpose();
     rotationRhs_[f] = inertia * fiber.angularVelocity;
     layerSolution_.row(fiberBase + f) = fiber.velocity.transpose();
     rotation_[f] = fiber.angularVelocity;
+  }
+  fiberWallRight_.assign(n, {0.0, 0.0, 0.0});
+  const auto addFiberWallRight = [&] {
+    for (int i = 0; i < n; ++i) {
+      if (particles.kind[i] != ParticleKind::Fiber) continue;
+      const int f = particles.fiberId[i];
+      layerRhs_(fiberBase + f, 0) += fiberWallRight_[i][0];
+      layerRhs_(fiberBase + f, 1) += fiberWallRight_[i][1];
+      rotationRhs_[f] += fiberWallRight_[i][2];
+    }
+  };
+  if (stress) {
+    // The pair term along each pair: the square b (e . (a - e_end))^2 of the velocity
+    // difference's component along the pair's unit vector e, b = 4 c w. An end point's
+    // e . a has the coefficients g = (e_x, e_y) on its x and y rows, and e . arm on its
+    // rotation. Each particle writes its own end point's rows as above: -b g_a g_e' across
+    // the pair, b g_a g_a' summed over its pairs (a 3x3 block for a fiber particle), a
+    // wall's b g_a (e . v_wall) on the right. Unknowns [x layer, y layer, rotations]: one
+    // system, solved whole (the pair term joins x and y everywhere, so the split has nothing
+    // to keep apart).
+    const int rows = 2 * layer + fiberCount;
+    struct Along {
+      int index[3];
+      double value[3];
+      int size;
+    };
+    const auto along = [&](const EndPoint& a, const Vec2& e) {
+      Along g{{a.layer, layer + a.layer, 2 * layer + a.rotation}, {e.x(), e.y(), e.dot(a.arm)}, a.rotation >= 0 ? 3 : 2};
+      return g;
+    };
+    produceRows(n, rowBuffers_, [&](int i, std::vector<MatrixEntry>& out) {
+      if (!isMovable(particles.kind[i])) return;
+      const EndPoint a = endPoint(i);
+      Eigen::Matrix3d own = Eigen::Matrix3d::Zero();
+      forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2& r, double r2, double w) {
+        if (particles.fiberId[i] >= 0 && particles.fiberId[i] == particles.fiberId[j]) return;  // rigid
+        const bool wall = !isMovable(particles.kind[j]);
+        const double b = 4.0 * c * w * (wall ? noSlipFactor(particles, j, r, nb.kernel.l0) : 1.0);
+        if (b == 0.0) return;
+        const Vec2 e = r / std::sqrt(r2);
+        const Along ga = along(a, e);
+        const Eigen::Vector3d g(ga.value[0], ga.value[1], ga.value[2]);
+        own += b * g * g.transpose();
+        if (wall) {
+          const double right = b * e.dot(particles.velocity[j]);
+          if (particles.kind[i] == ParticleKind::Fluid) {
+            layerRhs_(a.layer, 0) += right * e.x();
+            layerRhs_(a.layer, 1) += right * e.y();
+          } else {
+            std::array<double, 3>& f = fiberWallRight_[i];
+            for (int p = 0; p < 3; ++p) f[p] += right * ga.value[p];
+          }
+          return;
+        }
+        const Along ge = along(endPoint(j), e);
+        for (int p = 0; p < ga.size; ++p)
+          for (int q = 0; q < ge.size; ++q) out.emplace_back(ga.index[p], ge.index[q], -b * ga.value[p] * ge.value[q]);
+      });
+      if (own.isZero(0.0)) return;
+      const Along self = along(a, Vec2::Zero());
+      for (int p = 0; p < self.size; ++p)
+        for (int q = 0; q < self.size; ++q) out.emplace_back(self.index[p], self.index[q], own(p, q));
+    });
+    addFiberWallRight();
+    assembleSparse(rowBuffers_, rows, rows, coupledMatrix_, assembly_, &triplets_);
+    releaseIfLarge(triplets_);
+    splitSolve_ = false;
+    return;
   }
   // Pair terms, gathered in parallel in particle order, the blocks told apart by their
   // index ranges: K (row, col < layer), Bx (row < layer, col = layer + f), By (row < layer,
@@ -169,7 +246,6 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
   // velocity goes to the right-hand side of i's own unknowns: a fluid particle's rows
   // directly, a fiber's through fiberWallRight_ (the particles of one fiber may be in
   // different threads' blocks).
-  fiberWallRight_.assign(n, {0.0, 0.0, 0.0});
   produceRows(n, rowBuffers_, [&](int i, std::vector<MatrixEntry>& out) {
     if (!isMovable(particles.kind[i])) return;
     const EndPoint a = endPoint(i);
@@ -211,13 +287,7 @@ void ImplicitViscosity::assembleWithFibers(const ParticleSet& particles, const N
       out.emplace_back(rotationX, rotationX, own * a.arm.squaredNorm());
     }
   });
-  for (int i = 0; i < n; ++i) {
-    if (particles.kind[i] != ParticleKind::Fiber) continue;
-    const int f = particles.fiberId[i];
-    layerRhs_(fiberBase + f, 0) += fiberWallRight_[i][0];
-    layerRhs_(fiberBase + f, 1) += fiberWallRight_[i][1];
-    rotationRhs_[f] += fiberWallRight_[i][2];
-  }
+  addFiberWallRight();
   // All blocks as one matrix of layer + 2 fiberCount columns, assembled on both threads
   // from the fibers' own terms and the threads' pair terms in place; the blocks are its
   // column and row ranges. K's columns hold K's rows only: the stream writes Bx and By as

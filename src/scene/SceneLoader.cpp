@@ -273,9 +273,6 @@ Scene readScene(const json& root, SceneErrors& errors, std::vector<SceneKey>* ke
 
   s.gravity = top.vector2("gravity", Vec2::Zero());
   readFibers(top, scene.fibers);
-  if (s.fluid.viscousTerm == ViscousTerm::Stress && scene.fibers.present)
-    fluid.error("viscous_term", "\"stress\" is not available in a scene with fibers (their rigid solve holds one matrix "
-                                "for both velocity components), use \"laplacian\"");
   s.fiberDensity = scene.fibers.density;
 
   if (std::optional<JsonNode> section = top.optionalObject("inflow")) {

@@ -1,6 +1,7 @@
 // The implicit viscous solve with rigid fibers: CHOLMOD's split solve (one factor of K for
 // both layers, conjugate gradients on the fibers' rotations) against the whole coupled
-// matrix solved by conjugate gradients to round-off.
+// matrix solved by conjugate gradients to round-off; and the pair term along each pair
+// (fluid.viscous_term "stress"), one whole system for every solver.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -91,13 +92,14 @@ struct TwoSolves {
   std::vector<Vec2> velocity;  // after the second
 };
 
-TwoSolves solveTwice(const ShearedFibers& scene, const LinearSolverOptions& options) {
+TwoSolves solveTwice(const ShearedFibers& scene, const LinearSolverOptions& options,
+                     ViscousTerm term = ViscousTerm::Laplacian) {
   const double nu = 200.0 / 900.0, dt = 4.5e-4;
   std::vector<Vec2> extra(scene.particles.size());
   for (std::size_t i = 0; i < extra.size(); ++i)
     extra[i] = Vec2(200.0 * std::sin(900.0 * scene.particles.position[i].y()), -150.0);
   ParticleSet particles = scene.particles;
-  ImplicitViscosity viscosity(options);
+  ImplicitViscosity viscosity(options, term);
   viscosity.setFibers(&scene.fibers, 900.0);
   viscosity.assemble(particles, scene.neighbourhood(), nu, Vec2::Zero(), dt);
   TwoSolves out;
@@ -181,15 +183,76 @@ TEST(ImplicitViscosity, UniformFlowCarriesFibersWithoutTurningThem) {
     f.velocity = uniform;
     f.angularVelocity = 0.0;
   }
+  for (const ViscousTerm term : {ViscousTerm::Laplacian, ViscousTerm::Stress})
+    for (const LinearSolverKind solver : {LinearSolverKind::Cholmod, LinearSolverKind::ConjugateGradient}) {
+      ParticleSet particles = scene.particles;
+      ImplicitViscosity viscosity({solver, 1e-13, 100000}, term);
+      viscosity.setFibers(&scene.fibers, 900.0);
+      viscosity.assemble(particles, scene.neighbourhood(), 200.0 / 900.0, Vec2::Zero(), 4.5e-4);
+      ASSERT_TRUE(viscosity.solve(particles).ok) << nameOf(solver) << " " << nameOf(term);
+      for (std::size_t i = 0; i < particles.size(); ++i)
+        EXPECT_LT((particles.velocity[i] - uniform).norm(), 1e-9 * uniform.norm())
+            << nameOf(solver) << " " << nameOf(term) << " particle " << i;
+    }
+}
+
+TEST(ImplicitViscosity, StressTermWithFibersLeavesARigidRotationAlone) {
+  // Everything, walls and fibers included, turns as one rigid body: every pair's velocity
+  // difference is perpendicular to the pair, so the pair term dissipates nothing and the
+  // solve must return the same motion, each fiber still turning at the body's rate. (The
+  // Laplacian's w |u_i - u_j|^2 does dissipate a rotation, so it would fail this; so would a
+  // wrong arm or sign in the rotations' rows.)
+  ShearedFibers scene;
+  const Vec2 centre(10e-3, 7e-3), drift(0.05, -0.02);
+  const double spin = 40.0;  // 1/s
+  const auto rigid = [&](const Vec2& p) -> Vec2 { return drift + spin * Vec2(-(p - centre).y(), (p - centre).x()); };
+  for (std::size_t i = 0; i < scene.particles.size(); ++i) scene.particles.velocity[i] = rigid(scene.particles.position[i]);
+  for (Fiber& f : scene.fibers.fibers) {
+    f.velocity = rigid(f.centre);
+    f.angularVelocity = spin;
+  }
+  const double scale = fastest(scene.particles.velocity);
   for (const LinearSolverKind solver : {LinearSolverKind::Cholmod, LinearSolverKind::ConjugateGradient}) {
     ParticleSet particles = scene.particles;
-    ImplicitViscosity viscosity({solver, 1e-13, 100000});
+    ImplicitViscosity viscosity({solver, 1e-13, 100000}, ViscousTerm::Stress);
     viscosity.setFibers(&scene.fibers, 900.0);
     viscosity.assemble(particles, scene.neighbourhood(), 200.0 / 900.0, Vec2::Zero(), 4.5e-4);
     ASSERT_TRUE(viscosity.solve(particles).ok) << nameOf(solver);
     for (std::size_t i = 0; i < particles.size(); ++i)
-      EXPECT_LT((particles.velocity[i] - uniform).norm(), 1e-9 * uniform.norm()) << nameOf(solver) << " particle " << i;
+      EXPECT_LT((particles.velocity[i] - scene.particles.velocity[i]).norm(), 1e-9 * scale)
+          << nameOf(solver) << " particle " << i;
   }
+  // The Laplacian on the same scene moves the resin by far more than that.
+  ParticleSet particles = scene.particles;
+  ImplicitViscosity laplacian({LinearSolverKind::Cholmod, 1e-13, 100000});
+  laplacian.setFibers(&scene.fibers, 900.0);
+  laplacian.assemble(particles, scene.neighbourhood(), 200.0 / 900.0, Vec2::Zero(), 4.5e-4);
+  ASSERT_TRUE(laplacian.solve(particles).ok);
+  EXPECT_GT(largestDifference(particles.velocity, scene.particles.velocity), 1e-3 * scale);
+}
+
+// The pair term with fibers is one whole system: CHOLMOD's factor of it and conjugate
+// gradients (and hypre's multigrid) on it agree to their tolerance, and the fibers turn.
+TEST(ImplicitViscosity, StressTermWithFibersAgreesAcrossSolvers) {
+  ShearedFibers scene;
+  std::vector<LinearSolverKind> solvers = {LinearSolverKind::Cholmod, LinearSolverKind::ConjugateGradient};
+  if (multigridAvailable()) solvers.push_back(LinearSolverKind::Multigrid);
+  std::vector<std::vector<Vec2>> velocity;
+  for (const LinearSolverKind solver : solvers) {
+    const TwoSolves run = solveTwice(scene, {solver, 1e-12, 100000}, ViscousTerm::Stress);
+    ASSERT_TRUE(run.first.ok) << nameOf(solver) << ": " << run.first.message;
+    ASSERT_TRUE(run.second.ok) << nameOf(solver) << ": " << run.second.message;
+    EXPECT_EQ(run.second.rigidFibers, 4u);
+    if (solver == LinearSolverKind::Multigrid) EXPECT_LT(run.second.iterations, 60);
+    velocity.push_back(run.velocity);
+  }
+  const double scale = fastest(velocity[0]);
+  for (int f = 0; f < 4; ++f) {
+    const Vec2 spread = velocity[0][4 * f + 3] - velocity[0][4 * f];
+    EXPECT_GT(spread.norm(), 1e-2 * scale) << "fiber " << f;
+  }
+  for (std::size_t s = 1; s < solvers.size(); ++s)
+    EXPECT_LT(largestDifference(velocity[0], velocity[s]), 1e-8 * scale) << nameOf(solvers[s]);
 }
 
 TEST(ImplicitViscosity, SolveCommutesWithAQuarterTurnOfTheScene) {
@@ -209,21 +272,25 @@ TEST(ImplicitViscosity, SolveCommutesWithAQuarterTurnOfTheScene) {
     f.angle += 0.5 * M_PI;
   }
   scenes[1].findNeighbours();
-  for (const LinearSolverKind solver : {LinearSolverKind::Cholmod, LinearSolverKind::ConjugateGradient}) {
-    std::vector<Vec2> velocity[2];
-    for (int s = 0; s < 2; ++s) {
-      ParticleSet particles = scenes[s].particles;
-      ImplicitViscosity viscosity({solver, 1e-13, 100000});
-      viscosity.setFibers(&scenes[s].fibers, 900.0);
-      viscosity.assemble(particles, scenes[s].neighbourhood(), 200.0 / 900.0, Vec2::Zero(), 4.5e-4);
-      ASSERT_TRUE(viscosity.solve(particles).ok) << nameOf(solver);
-      velocity[s] = particles.velocity;
+  for (const ViscousTerm term : {ViscousTerm::Laplacian, ViscousTerm::Stress})
+    for (const LinearSolverKind solver : {LinearSolverKind::Cholmod, LinearSolverKind::ConjugateGradient}) {
+      std::vector<Vec2> velocity[2];
+      for (int s = 0; s < 2; ++s) {
+        ParticleSet particles = scenes[s].particles;
+        ImplicitViscosity viscosity({solver, 1e-13, 100000}, term);
+        viscosity.setFibers(&scenes[s].fibers, 900.0);
+        viscosity.assemble(particles, scenes[s].neighbourhood(), 200.0 / 900.0, Vec2::Zero(), 4.5e-4);
+        ASSERT_TRUE(viscosity.solve(particles).ok) << nameOf(solver);
+        velocity[s] = particles.velocity;
+      }
+      const double scale = fastest(velocity[0]);
+      // CG to 1e-13; the split's rotations to 1e-4; the stress term's factor of the whole system to round-off
+      const bool split = solver == LinearSolverKind::Cholmod && term == ViscousTerm::Laplacian;
+      const double tolerance = split ? 1e-3 : 1e-8;
+      for (std::size_t i = 0; i < velocity[0].size(); ++i)
+        EXPECT_LT((velocity[1][i] - turn(velocity[0][i])).norm(), tolerance * scale)
+            << nameOf(solver) << " " << nameOf(term) << " particle " << i;
     }
-    const double scale = fastest(velocity[0]);
-    const double tolerance = solver == LinearSolverKind::ConjugateGradient ? 1e-8 : 1e-3;  // CG to 1e-13; rotations to 1e-4
-    for (std::size_t i = 0; i < velocity[0].size(); ++i)
-      EXPECT_LT((velocity[1][i] - turn(velocity[0][i])).norm(), tolerance * scale) << nameOf(solver) << " particle " << i;
-  }
 }
 
 }  // namespace fibermps

@@ -21,7 +21,6 @@ nlohmann::json straightPathWithFibers(double fraction, const std::string& orient
   j["fibers"] = {{"density", 2540},
                  {"particles_per_fiber", 4},
                  {"inflow", {{"volume_fraction", fraction}, {"orientation", orientation}}}};
-  j["fluid"]["viscous_term"] = "laplacian";  // the only term with fibers
   j["pressure"] = {{"pnd_relaxation", 0.01}};
   j["analysis"] = nlohmann::json::object();
   return j;
