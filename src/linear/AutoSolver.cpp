@@ -48,6 +48,10 @@ class AutoSolver final : public LinearSolver {
   void unknownsChanged() override {
     if (iterative_) iterative_->unknownsChanged();
   }
+  void setComponents(const std::vector<int>& componentOfUnknown) override {
+    components_ = componentOfUnknown;
+    if (iterative_) iterative_->setComponents(components_);
+  }
   void setTolerance(double tolerance) override {
     options_.tolerance = tolerance;
     if (iterative_) iterative_->setTolerance(tolerance);
@@ -76,8 +80,11 @@ class AutoSolver final : public LinearSolver {
   LinearSolver& pick(const SparseMatrix& A) {
     decideFor(A);
     if (direct(A.rows())) return cholmod();
-    if (!iterative_) iterative_ = makeMultigridSolver(options_);
-    if (!iterative_) iterative_ = makeConjugateGradientSolver(options_.tolerance, options_.maxIterations);
+    if (!iterative_) {
+      iterative_ = makeMultigridSolver(options_);
+      if (!iterative_) iterative_ = makeConjugateGradientSolver(options_.tolerance, options_.maxIterations);
+      iterative_->setComponents(components_);
+    }
     return *iterative_;
   }
   DirectSolver& cholmod() {
@@ -88,6 +95,7 @@ class AutoSolver final : public LinearSolver {
   LinearSolverOptions options_;
   std::unique_ptr<DirectSolver> direct_;
   std::unique_ptr<LinearSolver> iterative_;
+  std::vector<int> components_;  // setComponents', for an iterative solver made later
   Eigen::Index decidedAt_ = 0;  // the size of the last judged factor
   bool directDecided_ = true;
 };

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Sparse>
 
@@ -57,6 +58,11 @@ class LinearSolver {
   // re-sorted): what the solver keeps of earlier matrices (amg's hierarchy) would serve
   // the wrong rows, and is dropped.
   virtual void unknownsChanged() {}
+  // The component each unknown of the next systems stands for (0, 1, ...: a velocity's x
+  // and y, a rigid body's rotation); empty: one. Multigrid coarsens and interpolates each
+  // component apart (hypre's unknown approach), which the vector systems need; the other
+  // methods ignore it.
+  virtual void setComponents(const std::vector<int>& componentOfUnknown) { (void)componentOfUnknown; }
   // The relative residual |b - Ax| / |b| the iterative methods stop at from the next solve
   // on; a direct solve ignores it.
   virtual void setTolerance(double tolerance) { (void)tolerance; }

@@ -16,6 +16,10 @@
 // its solves about twice the iterations, 30 % less in all for such a system; a hierarchy
 // that serves several solves stays classical.
 //
+// A vector system (setComponents) is coarsened and interpolated one component at a time
+// (hypre's unknown approach): coupled x and y in one hierarchy took about twice the
+// iterations.
+//
 // hypre is built with MPI: each system is one process's (MPI_COMM_SELF). When no launcher
 // started MPI, this file initialises it for the process and finalises it at exit.
 #include <algorithm>
@@ -138,6 +142,11 @@ class MultigridSolver final : public LinearSolver {
   void releaseMatrix() override { matrix_.reset(); }
   void unknownsChanged() override { dropHierarchy(); }
   void setTolerance(double tolerance) override { tolerance_ = tolerance; }
+  void setComponents(const std::vector<int>& componentOfUnknown) override {
+    if (componentOfUnknown == components_) return;
+    components_ = componentOfUnknown;
+    dropHierarchy();  // built for the old components
+  }
 
  protected:
   SolveReport solveColumn(const SparseMatrix& A, const Eigen::VectorXd& b, Eigen::VectorXd& x,
@@ -163,7 +172,7 @@ class MultigridSolver final : public LinearSolver {
       matrix_ = std::make_unique<HypreMatrix>(A);
     }
     const bool fresh = !hierarchy_ || hierarchyRows_ != A.rows() || !reuse_;
-    if (fresh) buildHierarchy();
+    if (fresh) buildHierarchy(A.rows());
     report = runCg(b, x, fresh ? HYPRE_PtrToSolverFcn(HYPRE_BoomerAMGSetup) : HYPRE_PtrToSolverFcn(keepHierarchy));
     ++served_;
     if (fresh) {
@@ -178,7 +187,7 @@ class MultigridSolver final : public LinearSolver {
     dropHierarchy();
     if (report.ok) return report;
     const long spent = report.iterations;
-    buildHierarchy();
+    buildHierarchy(A.rows());
     report = runCg(b, x, HYPRE_PtrToSolverFcn(HYPRE_BoomerAMGSetup));
     served_ = 1;
     hierarchyRows_ = A.rows();
@@ -187,7 +196,7 @@ class MultigridSolver final : public LinearSolver {
     return report;
   }
 
-  void buildHierarchy() {
+  void buildHierarchy(Eigen::Index rows) {
     dropHierarchy();
     HYPRE_BoomerAMGCreate(&hierarchy_);
     HYPRE_BoomerAMGSetPrintLevel(hierarchy_, 0);
@@ -203,6 +212,14 @@ class MultigridSolver final : public LinearSolver {
     HYPRE_BoomerAMGSetCycleRelaxType(hierarchy_, 13, 1);
     HYPRE_BoomerAMGSetCycleRelaxType(hierarchy_, 14, 2);
     HYPRE_BoomerAMGSetCycleRelaxType(hierarchy_, 9, 3);
+    const int components = components_.empty() ? 1 : 1 + *std::max_element(components_.begin(), components_.end());
+    if (components > 1 && static_cast<Eigen::Index>(components_.size()) == rows) {
+      HYPRE_BoomerAMGSetNumFunctions(hierarchy_, components);
+      // hypre keeps the array and frees it with the hierarchy (its host memory is malloc's).
+      auto* function = static_cast<HYPRE_Int*>(std::malloc(sizeof(HYPRE_Int) * components_.size()));
+      std::copy(components_.begin(), components_.end(), function);
+      HYPRE_BoomerAMGSetDofFunc(hierarchy_, function);
+    }
     if (reuse_ && lastServed_ == 1) {  // see the top of the file
       HYPRE_BoomerAMGSetAggNumLevels(hierarchy_, 1);
       HYPRE_BoomerAMGSetAggInterpType(hierarchy_, 4);  // multipass
@@ -257,6 +274,7 @@ class MultigridSolver final : public LinearSolver {
   long hierarchyIterations_ = 0;  // of the solve that built the hierarchy
   long served_ = 0;               // solves on the current hierarchy
   long lastServed_ = 0;           // solves on the one before it
+  std::vector<int> components_;   // setComponents'
 };
 
 }  // namespace

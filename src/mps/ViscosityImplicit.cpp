@@ -20,6 +20,17 @@ void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourho
     assembleWithFibers(particles, nb, nu, gravity);
   else
     assembleFluid(particles, nb, nu, gravity);
+  // A system of both components (the pair term, or the fibers' whole matrix) is
+  // [x layer, y layer, rotations]; one layer's K is a single component.
+  const bool whole = term_ == ViscousTerm::Stress || (assembledFibers_ && !splitSolve_);
+  const std::size_t layer = layerRhs_.rows(), rotations = assembledFibers_ ? assembledFibers_->size() : 0;
+  components_.clear();
+  if (whole) {
+    components_.assign(2 * layer + rotations, 2);
+    std::fill_n(components_.begin(), layer, 0);
+    std::fill_n(components_.begin() + layer, layer, 1);
+  }
+  solver_->setComponents(components_);
   unknowns_.update(particles, particleOf_, *solver_);
 }
 

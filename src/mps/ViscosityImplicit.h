@@ -99,6 +99,7 @@ class ImplicitViscosity {
   ViscousTerm term_;
   std::vector<int> unknownOf_, particleOf_;
   UnknownSet unknowns_;  // particleOf_'s particles, for the solver's kept setup
+  std::vector<int> components_;  // of the solved system's unknowns (LinearSolver::setComponents)
   MatrixEntries triplets_;  // with fibers: the mass terms, ahead of the pair rows
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
   SparseAssemblyBuffers assembly_;

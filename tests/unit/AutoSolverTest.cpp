@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <vector>
 
@@ -51,6 +52,35 @@ SparseMatrix discLaplacian(int n, double radius) {
       t.emplace_back(i * n + j, i * n + j, diagonal);
     }
   SparseMatrix A(n * n, n * n);
+  A.setFromTriplets(t.begin(), t.end());
+  A.makeCompressed();
+  return A;
+}
+
+// A vector system like the implicit viscosity's pair term (fluid.viscous_term "stress") on
+// an n x n lattice: I + c sum_j w 4 e e' over the neighbours within 2.1 spacings (w = 2.1/r - 1),
+// x unknowns first, then y. c = 100 is a viscous step's nu dt / l0^2 in the molds.
+SparseMatrix pairTermSystem(int n, double c) {
+  std::vector<Eigen::Triplet<double>> t;
+  const int m = n * n;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      Eigen::Matrix2d diagonal = Eigen::Matrix2d::Identity();
+      for (int di = -2; di <= 2; ++di)
+        for (int dj = -2; dj <= 2; ++dj) {
+          const double r = std::hypot(di, dj);
+          if (r == 0.0 || r > 2.1) continue;
+          const Eigen::Vector2d e(di / r, dj / r);
+          const Eigen::Matrix2d block = c * (2.1 / r - 1.0) * 4.0 * e * e.transpose();
+          diagonal += block;  // a neighbour past the edge is a wall at rest
+          if (i + di < 0 || i + di >= n || j + dj < 0 || j + dj >= n) continue;
+          for (int p = 0; p < 2; ++p)
+            for (int q = 0; q < 2; ++q) t.emplace_back(p * m + i * n + j, q * m + (i + di) * n + j + dj, -block(p, q));
+        }
+      for (int p = 0; p < 2; ++p)
+        for (int q = 0; q < 2; ++q) t.emplace_back(p * m + i * n + j, q * m + i * n + j, diagonal(p, q));
+    }
+  SparseMatrix A(2 * m, 2 * m);
   A.setFromTriplets(t.begin(), t.end());
   A.makeCompressed();
   return A;
@@ -190,6 +220,36 @@ TEST(Multigrid, CoarsensAggressivelyForSystemsThatNeverRepeat) {
   EXPECT_GT(iterations[1], iterations[0]);
   EXPECT_EQ(iterations[2], iterations[1]);
   EXPECT_LT(iterations[1], 4 * iterations[0]);
+}
+
+// A vector system told its components (x, then y) is coarsened one component at a time:
+// fewer iterations than one hierarchy across both, the same solution; and auto hands the
+// components on to the multigrid it picks.
+TEST(Multigrid, CoarsensEachComponentOfAVectorSystemApart) {
+  if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
+  const SparseMatrix A = pairTermSystem(60, 100.0);
+  const Eigen::Index m = A.rows() / 2;
+  std::vector<int> components(A.rows(), 1);
+  std::fill_n(components.begin(), m, 0);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
+  const auto run = [&](LinearSolverOptions options, bool told) {
+    auto solver = makeLinearSolver(options);
+    if (told) solver->setComponents(components);
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(A.rows());
+    const SolveReport r = solver->solve(A, b, x);
+    EXPECT_TRUE(r.ok) << r.message;
+    EXPECT_LT((b - A * x).norm(), 1e-9 * b.norm());
+    EXPECT_STREQ(solver->methodFor(A.rows()), "amg");
+    return r.iterations;
+  };
+  const LinearSolverOptions amg{LinearSolverKind::Multigrid, 1e-9, 1000};
+  LinearSolverOptions automatic{LinearSolverKind::Auto, 1e-9, 1000, 0.0};  // crossover 0: multigrid
+  automatic.smallestJudged = 0;
+  const long across = run(amg, false), apart = run(amg, true), throughAuto = run(automatic, true);
+  std::printf("pair-term system of %ld unknowns: %ld iterations in one hierarchy, %ld by component (%ld through auto)\n",
+              static_cast<long>(A.rows()), across, apart, throughAuto);
+  EXPECT_LT(apart, across);
+  EXPECT_EQ(throughAuto, apart);
 }
 
 TEST(AutoSolver, DefaultIsAuto) {

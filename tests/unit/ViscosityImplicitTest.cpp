@@ -243,7 +243,10 @@ TEST(ImplicitViscosity, StressTermWithFibersAgreesAcrossSolvers) {
     ASSERT_TRUE(run.first.ok) << nameOf(solver) << ": " << run.first.message;
     ASSERT_TRUE(run.second.ok) << nameOf(solver) << ": " << run.second.message;
     EXPECT_EQ(run.second.rigidFibers, 4u);
-    if (solver == LinearSolverKind::Multigrid) EXPECT_LT(run.second.iterations, 60);
+    if (solver == LinearSolverKind::Multigrid) {
+      std::printf("pair term with fibers: amg %ld iterations\n", run.second.iterations);
+      EXPECT_LT(run.second.iterations, 20);
+    }
     velocity.push_back(run.velocity);
   }
   const double scale = fastest(velocity[0]);
