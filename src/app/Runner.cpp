@@ -97,6 +97,7 @@ std::string describeScene(const LoadedScene& loaded) {
   const bool findsSurface = std::find(stages.begin(), stages.end(), stage::kFreeSurface) != stages.end();
   out << ". Stages: " << joined(stages) << ". Predictor: " << nameOf(scheme) << " viscosity, nu = "
       << s.solver.fluid.kinematicViscosity() << " m^2/s"
+      << (s.solver.fluid.viscousTerm == ViscousTerm::Stress ? ", the pair term along each pair" : "")
       << (scheme == ViscosityScheme::Explicit ? std::string() : ", solver " + describe(viscousSolverOptions(s.solver)))
       << ". ";
   if (findsSurface) out << "Free surface: n < " << s.solver.pressure.freeSurfaceBeta << " n0. ";
