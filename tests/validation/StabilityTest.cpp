@@ -84,8 +84,9 @@ TEST(Stability, LandingOnAFrameNeverExceedsTheStableStep) {
 // bench_stability, dt_max lifted to the end time so that Courant sets the step: the dam
 // break to 0.5 s is stable up to 0.594 (unstable at 0.6), the T-bifurcation's inflow to
 // 0.02 s up to 0.988 (unstable at 0.994). Asserted here at Courant 0.3 (about half of the
-// first) and 0.4 (about 40 % of the second: the whole fill is less stable than its inflow
-// and runs at 0.4, scenes/README.md, `t_bifurcation.json`).
+// first) and 0.4 (about 40 % of the second, measured with the Laplacian viscous term: the
+// whole fill is less stable than its inflow; it runs at 0.5 with the scene's pair term,
+// scenes/README.md, `t_bifurcation.json`).
 struct CourantCase {
   const char* scene;
   const char* end;

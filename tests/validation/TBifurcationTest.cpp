@@ -3,11 +3,10 @@
 // bottom wall near the paper's 0.04 s (section 4.2). The whole fill and the 12 areas'
 // histograms are a benchmark (tests/bench/TBifurcationBench.cpp).
 //
-// The bound is the issue's 15 %. The median of 25 runs arrives at 0.0369 s (-7.9 %,
-// bench_t_bifurcation --areas), seed 1, the one run here, at 0.0370 s (-7.5 %); with the
-// Laplacian viscous term in place of the scene's pair term at 0.0362 and 0.0359 s. The
-// front still runs ahead of the paper's because the resin behind it is a few per cent
-// short of particles (TBifurcation.DISABLED_ResinBehindTheFrontIsDense counts them).
+// The bound is the issue's 15 %. The median of 25 runs arrives at 0.0376 s (-6.1 %,
+// bench_t_bifurcation --areas), seed 1, the one run here, at 0.0380 s (-5.0 %); with the
+// Laplacian viscous term in place of the scene's pair term, at Courant 0.4, at 0.0362 and
+// 0.0359 s.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -33,10 +32,9 @@ TEST(TBifurcation, FrontReachesTheBottomWallNearThePapersTime) {
 
 // The resin 1-4 mm behind the front, counted as the front crosses x = 8, 10, 12 and 14 mm
 // of the inlet (support/FrontDensity.h), against issue 28's bound: within 5 % of dense
-// resin. Disabled because it misses: 101.2, 96.2, 96.7 and 94.2 % (with the Laplacian
-// viscous term 99.2, 97.9, 97.1 and 94.6 %; without particle shifting too 94.6, 94.2, 92.5
-// and 93.3 %). Run it with --gtest_also_run_disabled_tests.
-TEST(TBifurcation, DISABLED_ResinBehindTheFrontIsDense) {
+// resin. Seed 1 with the scene's pair term at Courant 0.5: 100.0, 97.9, 97.5 and 97.1 %; at
+// Courant 0.4 the last mark read 94.2 %, and with the Laplacian 94.6 % (both fail it).
+TEST(TBifurcation, ResinBehindTheFrontIsDense) {
   LoadedScene scene = loadSceneFile(testing::sceneFile("t_bifurcation.json"), {"time.end=0.04"});
   ASSERT_TRUE(scene.ok());
   const std::vector<double> marks = {8e-3, 10e-3, 12e-3, 14e-3};
