@@ -32,8 +32,9 @@ TEST(TBifurcation, FrontReachesTheBottomWallNearThePapersTime) {
 
 // The resin 1-4 mm behind the front, counted as the front crosses x = 8, 10, 12 and 14 mm
 // of the inlet (support/FrontDensity.h), against issue 28's bound: within 5 % of dense
-// resin. Seed 1 with the scene's pair term at Courant 0.5: 100.0, 97.9, 97.5 and 97.1 %; at
-// Courant 0.4 the last mark read 94.2 %, and with the Laplacian 94.6 % (both fail it).
+// resin. Seed 1 with the scene's pair term at Courant 0.5: 100.0, 97.9, 97.5 and 97.1 %
+// (seeds 2-6: worst marks 96.2-97.9 %); at Courant 0.4 the last mark read 94.2 %, and with
+// the Laplacian 94.6 % (both fail it).
 TEST(TBifurcation, ResinBehindTheFrontIsDense) {
   LoadedScene scene = loadSceneFile(testing::sceneFile("t_bifurcation.json"), {"time.end=0.04"});
   ASSERT_TRUE(scene.ok());
