@@ -16,7 +16,7 @@ struct FluidSettings {
   double density = 1000.0;   // kg/m^3
   double viscosity = 1e-3;   // dynamic, Pa s
   ViscosityScheme viscosityScheme = ViscosityScheme::Auto;
-  ViscousTerm viscousTerm = ViscousTerm::Laplacian;  // implicit steps without fibers
+  ViscousTerm viscousTerm = ViscousTerm::Laplacian;  // implicit steps
   LinearSolverKind viscositySolver = LinearSolverKind::Auto;  // implicit steps
   // Implicit steps: Uzawa updates of the Stokes pressure per step, and their relaxation
   // (see StokesPressure.h). 0 iterations: the plain implicit predictor.

@@ -7,8 +7,9 @@
 // vector). The matrix is the mass term plus the sum of these squares, so it is symmetric
 // positive definite by construction.
 //
-// With the Laplacian only the rotations couple x and y. With the unknowns as [x layer, y layer, rotations]
-// (a layer: the fluid particles' component, then the fibers' translation) the matrix is
+// With the Laplacian only the rotations couple x and y. With the unknowns as [x layer,
+// y layer, rotations] (a layer: the fluid particles' component, then the fibers'
+// translation) the matrix is
 //   [ K    0    Bx ]
 //   [ 0    K    By ]     one K for both layers
 //   [ Bx'  By'  D  ]
