@@ -35,8 +35,10 @@ void assembleSparse(RowBuffers<MatrixEntry>& produced, int rows, int cols, Spars
                     SparseAssemblyBuffers& buffers, const MatrixEntries* before = nullptr);
 
 // releaseIfLarge (core/Parallel.h) for a matrix that is assembled again before its next use.
+// By swap: assigning an empty matrix keeps Eigen's storage allocated.
 inline void releaseIfLarge(SparseMatrix& m) {
-  if (static_cast<std::size_t>(m.nonZeros()) * (sizeof(double) + sizeof(int)) > kKeptBufferBytes) m = SparseMatrix();
+  const std::size_t bytes = static_cast<std::size_t>(m.data().allocatedSize()) * (sizeof(double) + sizeof(int));
+  if (bytes > kKeptBufferBytes) SparseMatrix().swap(m);
 }
 
 }  // namespace fibermps

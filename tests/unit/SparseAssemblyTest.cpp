@@ -99,4 +99,25 @@ TEST(SparseAssembly, ProducedRowsAreTheAppendedRows) {
   setThreadCount(threadsBefore);
 }
 
+// A large matrix is freed, not only emptied; a small one keeps its storage for the next step.
+TEST(SparseAssembly, ReleaseIfLargeFreesALargeMatrix) {
+  const int n = 200000;  // 5 entries a column: 1e6 entries, 12 MB
+  MatrixEntries entries;
+  for (int c = 0; c < n; ++c)
+    for (int k = 0; k < 5; ++k) entries.emplace_back((c + 37 * k) % n, c, 1.0 + k);
+  SparseMatrix large;
+  SparseAssemblyBuffers buffers;
+  assembleSparse(entries, n, n, large, buffers);
+  ASSERT_EQ(large.nonZeros(), 5L * n);
+  releaseIfLarge(large);
+  EXPECT_EQ(large.data().allocatedSize(), 0);
+  EXPECT_EQ(large.nonZeros(), 0);
+
+  entries.resize(1000);
+  SparseMatrix small;
+  assembleSparse(entries, n, n, small, buffers);
+  releaseIfLarge(small);
+  EXPECT_EQ(small.nonZeros(), 1000);
+}
+
 }  // namespace fibermps
