@@ -72,7 +72,10 @@ std::vector<HYPRE_BigInt> rowNumbers(int n) {
 }
 
 // hypre's matrix of an Eigen one. A is symmetric with both triangles stored, so its
-// compressed columns read as compressed rows.
+// compressed columns read as compressed rows. Every row is this process's, all of it in
+// the diagonal block: given those exact sizes hypre writes the entries straight into its
+// compressed rows (given only row sizes it first copies them into a buffer per row, one
+// more copy of the matrix at the peak).
 class HypreMatrix {
  public:
   explicit HypreMatrix(const SparseMatrix& A) {
@@ -83,7 +86,8 @@ class HypreMatrix {
     std::vector<HYPRE_Int> counts(n);
     const std::vector<HYPRE_BigInt> rows = rowNumbers(n);
     for (int r = 0; r < n; ++r) counts[r] = A.outerIndexPtr()[r + 1] - A.outerIndexPtr()[r];
-    HYPRE_IJMatrixSetRowSizes(ij_, counts.data());
+    const std::vector<HYPRE_Int> offDiagonalBlock(n, 0);
+    HYPRE_IJMatrixSetDiagOffdSizes(ij_, counts.data(), offDiagonalBlock.data());
     HYPRE_IJMatrixInitialize(ij_);
     HYPRE_IJMatrixSetValues(ij_, n, counts.data(), rows.data(), A.innerIndexPtr(), A.valuePtr());
     HYPRE_IJMatrixAssemble(ij_);
