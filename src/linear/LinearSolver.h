@@ -52,8 +52,17 @@ class LinearSolver {
     return name();
   }
   // Drops the copy of the last matrix the solver keeps, once the caller is done with that
-  // matrix; what serves later matrices (amg's hierarchy) stays.
+  // matrix; what serves later matrices (amg's hierarchy) stays, unless the last ones served
+  // one solve each.
   virtual void releaseMatrix() {}
+  // Takes its own copy of A ahead of the solves (amg: hypre's form) and says whether it did:
+  // then the solves that follow with sameMatrix read only A's size, and the caller may free
+  // A's entries, so the two copies are not held through the solver's setup. false (the
+  // default): the solves need A itself.
+  virtual bool takeMatrix(const SparseMatrix& A) {
+    (void)A;
+    return false;
+  }
   // The next system's unknowns are not those of the last one (other particles, or the same
   // re-sorted): what the solver keeps of earlier matrices (amg's hierarchy) would serve
   // the wrong rows, and is dropped.

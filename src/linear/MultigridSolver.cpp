@@ -142,8 +142,20 @@ class MultigridSolver final : public LinearSolver {
     return solveOne(A, b, x, false);
   }
   // The kept hierarchy does not refer to it: each V-cycle takes its finest operator from
-  // the solve's matrix.
-  void releaseMatrix() override { matrix_.reset(); }
+  // the solve's matrix. A hierarchy that served one solve, after one that did too (a
+  // system whose unknowns change every step), goes with it: the next matrix will not keep
+  // it, and it is not held through the rest of the step.
+  void releaseMatrix() override {
+    matrix_.reset();
+    if (served_ == 1 && lastServed_ == 1) dropHierarchy();
+  }
+  bool takeMatrix(const SparseMatrix& A) override {
+    std::string problem;
+    if (A.rows() == 0 || !A.isCompressed() || !startMpi(problem)) return false;
+    matrix_.reset();  // the old copy goes first: two would be held at once at the peak
+    matrix_ = std::make_unique<HypreMatrix>(A);
+    return true;
+  }
   void unknownsChanged() override { dropHierarchy(); }
   void setTolerance(double tolerance) override { tolerance_ = tolerance; }
   void setComponents(const std::vector<int>& componentOfUnknown) override {
@@ -171,10 +183,7 @@ class MultigridSolver final : public LinearSolver {
       compressed.makeCompressed();
       return solveOne(compressed, b, x, false);
     }
-    if (!sameMatrix) {  // the old copy goes first: two would be held at once at the peak
-      matrix_.reset();
-      matrix_ = std::make_unique<HypreMatrix>(A);
-    }
+    if (!sameMatrix) takeMatrix(A);
     const bool fresh = !hierarchy_ || hierarchyRows_ != A.rows() || !reuse_;
     if (fresh) buildHierarchy(A.rows());
     report = runCg(b, x, fresh ? HYPRE_PtrToSolverFcn(HYPRE_BoomerAMGSetup) : HYPRE_PtrToSolverFcn(keepHierarchy));

@@ -213,6 +213,9 @@ StepOutcome FluidSolver::step(double dt) {
       for (std::size_t i = 0; i < particles_.size(); ++i) particles_.pressure[i] += stokesPressure_.at(particles_, i);
       stokesPressure_.carryOver(particles_);
     }
+    // The stages at r* are done with support_: freed, it is not held through the next
+    // predictor.
+    releaseIfLarge(support_.index);
   }
   if (settings_.fluid.shifting > 0.0) {
     ScopedStageTimer t(timers_, stage::kShifting);

@@ -118,7 +118,9 @@ class ImplicitViscosity {
   Eigen::VectorXd rotationRhs_, rotationB_, rotation_, halfLength_;
   static constexpr double kRotationTolerance = 1e-4;  // see solveWithFibers
   static constexpr int kMaxRotationIterations = 200;
-  bool matrixSolved_ = false;  // solved with since assemble(): a direct solver need not compare it
+  // The solver has the assembled matrix (solved with, or taken) since assemble(): a direct
+  // solver need not compare it, and a taken one is held here by its size alone.
+  bool matrixSolved_ = false;
 };
 
 }  // namespace fibermps

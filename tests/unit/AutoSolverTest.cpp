@@ -252,6 +252,65 @@ TEST(Multigrid, CoarsensEachComponentOfAVectorSystemApart) {
   EXPECT_EQ(throughAuto, apart);
 }
 
+// A solver that takes its own copy of the matrix (amg, and auto when it picks amg) then
+// solves from the matrix's size alone, so the caller may free the entries; the direct and
+// CG solvers need the matrix itself and say so.
+TEST(Multigrid, SolvesAMatrixItHasTakenFromItsSizeAlone) {
+  if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
+  const SparseMatrix A = gridLaplacian(60);
+  const Eigen::MatrixXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
+  LinearSolverOptions automatic{LinearSolverKind::Auto, 1e-9, 1000, 0.0};  // crossover 0: multigrid
+  automatic.smallestJudged = 0;
+  for (const LinearSolverOptions& options : {LinearSolverOptions{LinearSolverKind::Multigrid, 1e-9, 1000}, automatic}) {
+    auto solver = makeLinearSolver(options);
+    ASSERT_TRUE(solver->takeMatrix(A));
+    const SparseMatrix sizeOnly(A.rows(), A.cols());
+    for (int solve = 0; solve < 2; ++solve) {
+      Eigen::MatrixXd x = Eigen::MatrixXd::Zero(A.rows(), 1);
+      const SolveReport r = solver->solveColumns(sizeOnly, b, x, true);
+      ASSERT_TRUE(r.ok) << r.message;
+      EXPECT_LT((b - A * x).norm(), 1e-9 * b.norm()) << nameOf(options.kind) << ", solve " << solve;
+    }
+  }
+  EXPECT_FALSE(makeLinearSolver({LinearSolverKind::Cholmod})->takeMatrix(A));
+  EXPECT_FALSE(makeLinearSolver({LinearSolverKind::ConjugateGradient})->takeMatrix(A));
+}
+
+// A hierarchy that served one solve, after one that did too, goes with its matrix: a
+// renumbered system that follows (the unknowns not reported changed) gets a new one, not
+// the stale one. A hierarchy that served several solves stays, stale on such a system.
+TEST(Multigrid, DropsAHierarchyOfSingleSolvesWithItsMatrix) {
+  if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
+  const SparseMatrix A = gridLaplacian(80);
+  Eigen::VectorXi order = Eigen::VectorXi::LinSpaced(A.rows(), 0, static_cast<int>(A.rows()) - 1);
+  std::reverse(order.data() + A.rows() / 3, order.data() + A.rows());
+  Eigen::PermutationMatrix<Eigen::Dynamic> P(order);
+  SparseMatrix B(A.rows(), A.cols());
+  B = A.twistedBy(P);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
+  const auto iterations = [&](LinearSolver& solver, const SparseMatrix& M) {
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(M.rows());
+    const SolveReport r = solver.solve(M, b, x);
+    EXPECT_TRUE(r.ok) << r.message;
+    return r.iterations;
+  };
+  auto single = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
+  iterations(*single, A);
+  single->unknownsChanged();
+  const long aggressive = iterations(*single, A);  // the second single-solve hierarchy
+  single->releaseMatrix();
+  const long afterRelease = iterations(*single, B);
+  auto repeated = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
+  const long first = iterations(*repeated, A);
+  iterations(*repeated, A);
+  repeated->releaseMatrix();
+  const long stale = iterations(*repeated, B);
+  std::printf("single solves: %ld, after the release on renumbered rows %ld; repeated: %ld, stale %ld iterations\n",
+              aggressive, afterRelease, first, stale);
+  EXPECT_LE(afterRelease, aggressive + 1);
+  EXPECT_GT(stale, 2 * first);
+}
+
 TEST(AutoSolver, DefaultIsAuto) {
   EXPECT_EQ(LinearSolverOptions{}.kind, LinearSolverKind::Auto);
   EXPECT_EQ(std::string(nameOf(LinearSolverKind::Multigrid)), "amg");
