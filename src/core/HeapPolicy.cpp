@@ -16,6 +16,10 @@ void keepLargeBuffersInHeap() {
   // system once 256 MiB of it sit at the top of the heap.
   mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 256 * 1024 * 1024);
+  // hypre's SuperLU_DIST turns mapping off altogether when it loads (M_MMAP_MAX 0, and
+  // no trimming): every buffer would then come from the one heap, and the holes the
+  // large ones leave would stay resident. glibc's own limit again.
+  mallopt(M_MMAP_MAX, 65536);
 #endif
 }
 
