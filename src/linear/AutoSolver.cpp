@@ -45,7 +45,7 @@ class AutoSolver final : public LinearSolver {
   void releaseMatrix() override {
     if (iterative_) iterative_->releaseMatrix();
   }
-  bool takeMatrix(const SparseMatrix& A) override { return pick(A).takeMatrix(A); }
+  bool takeMatrix(SparseMatrix& A) override { return pick(A).takeMatrix(A); }
   void unknownsChanged() override {
     if (iterative_) iterative_->unknownsChanged();
   }

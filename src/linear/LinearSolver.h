@@ -55,11 +55,10 @@ class LinearSolver {
   // matrix; what serves later matrices (amg's hierarchy) stays, unless the last ones served
   // one solve each.
   virtual void releaseMatrix() {}
-  // Takes its own copy of A ahead of the solves (amg: hypre's form) and says whether it did:
-  // then the solves that follow with sameMatrix read only A's size, and the caller may free
-  // A's entries, so the two copies are not held through the solver's setup. false (the
-  // default): the solves need A itself.
-  virtual bool takeMatrix(const SparseMatrix& A) {
+  // Takes A's entries ahead of the solves (amg: hypre solves on A's own arrays) and says
+  // whether it did: then A keeps only its size, and the solves that follow with sameMatrix
+  // read no more of it. false (the default): A is left whole, the solves need it.
+  virtual bool takeMatrix(SparseMatrix& A) {
     (void)A;
     return false;
   }

@@ -31,6 +31,7 @@
 
 #include <HYPRE.h>
 #include <HYPRE_parcsr_ls.h>
+#include <_hypre_parcsr_mv.h>
 #include <mpi.h>
 
 #include "linear/LinearSolver.h"
@@ -93,14 +94,57 @@ class HypreMatrix {
     HYPRE_IJMatrixAssemble(ij_);
     HYPRE_IJMatrixGetObject(ij_, reinterpret_cast<void**>(&parcsr_));
   }
-  ~HypreMatrix() { HYPRE_IJMatrixDestroy(ij_); }
+  // hypre's matrix over A's own arrays, taken from A, which keeps only its size: no copy.
+  // hypre wants each row's diagonal first (its smoothers read it there): swapped to the
+  // front, the rest of the row in its order. Built on hypre's ParCSR internals (the IJ
+  // interface always copies); hypre does not own the arrays, owned_ does.
+  explicit HypreMatrix(SparseMatrix&& A) {
+    const int n = static_cast<int>(A.rows());
+    owned_.swap(A);
+    A.resize(n, n);
+    int* start = owned_.outerIndexPtr();
+    int* column = owned_.innerIndexPtr();
+    double* value = owned_.valuePtr();
+    for (int r = 0; r < n; ++r)
+      for (int k = start[r]; k < start[r + 1]; ++k)
+        if (column[k] == r) {
+          std::swap(column[k], column[start[r]]);
+          std::swap(value[k], value[start[r]]);
+          break;
+        }
+    HYPRE_BigInt rowStarts[2] = {0, n};
+    auto* matrix = hypre_ParCSRMatrixCreate(MPI_COMM_SELF, n, n, rowStarts, rowStarts, 0,
+                                            static_cast<HYPRE_Int>(owned_.nonZeros()), 0);
+    hypre_CSRMatrix* diagonalBlock = hypre_ParCSRMatrixDiag(matrix);
+    hypre_CSRMatrixI(diagonalBlock) = start;
+    hypre_CSRMatrixJ(diagonalBlock) = column;
+    hypre_CSRMatrixData(diagonalBlock) = value;
+    hypre_CSRMatrixOwnsData(diagonalBlock) = 0;
+    hypre_CSRMatrixInitialize(hypre_ParCSRMatrixOffd(matrix));  // its row starts, no entries
+    hypre_ParCSRMatrixSetNumNonzeros(matrix);
+    hypre_ParCSRMatrixSetDNumNonzeros(matrix);
+    parcsr_ = reinterpret_cast<HYPRE_ParCSRMatrix>(matrix);
+  }
+  ~HypreMatrix() {
+    if (ij_) {
+      HYPRE_IJMatrixDestroy(ij_);
+      return;
+    }
+    // hypre frees a block's row starts even when it does not own the data: ours.
+    hypre_CSRMatrix* diagonalBlock = hypre_ParCSRMatrixDiag(reinterpret_cast<hypre_ParCSRMatrix*>(parcsr_));
+    hypre_CSRMatrixI(diagonalBlock) = nullptr;
+    hypre_CSRMatrixJ(diagonalBlock) = nullptr;
+    hypre_CSRMatrixData(diagonalBlock) = nullptr;
+    hypre_ParCSRMatrixDestroy(reinterpret_cast<hypre_ParCSRMatrix*>(parcsr_));
+  }
   HypreMatrix(const HypreMatrix&) = delete;
   HypreMatrix& operator=(const HypreMatrix&) = delete;
   HYPRE_ParCSRMatrix get() const { return parcsr_; }
 
  private:
-  HYPRE_IJMatrix ij_ = nullptr;
+  HYPRE_IJMatrix ij_ = nullptr;  // the copy's; none over taken arrays
   HYPRE_ParCSRMatrix parcsr_ = nullptr;
+  SparseMatrix owned_;  // the taken arrays
 };
 
 class HypreVector {
@@ -149,11 +193,11 @@ class MultigridSolver final : public LinearSolver {
     matrix_.reset();
     if (served_ == 1 && lastServed_ == 1) dropHierarchy();
   }
-  bool takeMatrix(const SparseMatrix& A) override {
+  bool takeMatrix(SparseMatrix& A) override {
     std::string problem;
     if (A.rows() == 0 || !A.isCompressed() || !startMpi(problem)) return false;
-    matrix_.reset();  // the old copy goes first: two would be held at once at the peak
-    matrix_ = std::make_unique<HypreMatrix>(A);
+    matrix_.reset();
+    matrix_ = std::make_unique<HypreMatrix>(std::move(A));
     return true;
   }
   void unknownsChanged() override { dropHierarchy(); }
@@ -183,7 +227,10 @@ class MultigridSolver final : public LinearSolver {
       compressed.makeCompressed();
       return solveOne(compressed, b, x, false);
     }
-    if (!sameMatrix) takeMatrix(A);
+    if (!sameMatrix) {  // the old copy goes first: two would be held at once at the peak
+      matrix_.reset();
+      matrix_ = std::make_unique<HypreMatrix>(A);
+    }
     const bool fresh = !hierarchy_ || hierarchyRows_ != A.rows() || !reuse_;
     if (fresh) buildHierarchy(A.rows());
     report = runCg(b, x, fresh ? HYPRE_PtrToSolverFcn(HYPRE_BoomerAMGSetup) : HYPRE_PtrToSolverFcn(keepHierarchy));

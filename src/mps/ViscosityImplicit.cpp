@@ -32,14 +32,10 @@ void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourho
   }
   solver_->setComponents(components_);
   unknowns_.update(particles, particleOf_, *solver_);
-  // A solver that keeps its own copy (amg) takes the matrix now and ours keeps only its
-  // size: the two are not held together through the solver's setup.
+  // A solver that solves on the matrix's own arrays (amg) takes them now: no copy is made,
+  // and ours keeps only its size.
   SparseMatrix& solved = assembledFibers_ && !splitSolve_ ? coupledMatrix_ : matrix_;
-  if (solver_->takeMatrix(solved)) {
-    const Eigen::Index size = solved.rows();
-    SparseMatrix(size, size).swap(solved);
-    matrixSolved_ = true;
-  }
+  if (solver_->takeMatrix(solved)) matrixSolved_ = true;
 }
 
 ImplicitViscosityReport ImplicitViscosity::solve(ParticleSet& particles, const std::vector<Vec2>* extra) {

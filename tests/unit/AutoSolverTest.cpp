@@ -252,28 +252,39 @@ TEST(Multigrid, CoarsensEachComponentOfAVectorSystemApart) {
   EXPECT_EQ(throughAuto, apart);
 }
 
-// A solver that takes its own copy of the matrix (amg, and auto when it picks amg) then
-// solves from the matrix's size alone, so the caller may free the entries; the direct and
-// CG solvers need the matrix itself and say so.
-TEST(Multigrid, SolvesAMatrixItHasTakenFromItsSizeAlone) {
+// A solver that solves on the matrix's own arrays (amg, and auto when it picks amg) takes
+// them: the matrix keeps only its size, and the solves from it agree with those of a
+// solver that copied the matrix. The direct and CG solvers decline and leave it whole.
+TEST(Multigrid, SolvesOnTheArraysOfAMatrixItHasTaken) {
   if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
-  const SparseMatrix A = gridLaplacian(60);
+  const SparseMatrix A = pairTermSystem(40, 100.0);  // a vector system: rows of mixed order
   const Eigen::MatrixXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
-  LinearSolverOptions automatic{LinearSolverKind::Auto, 1e-9, 1000, 0.0};  // crossover 0: multigrid
+  const LinearSolverOptions amg{LinearSolverKind::Multigrid, 1e-10, 1000};
+  auto copying = makeLinearSolver(amg);
+  Eigen::MatrixXd expected = Eigen::MatrixXd::Zero(A.rows(), 1);
+  const SolveReport reference = copying->solveColumns(A, b, expected);
+  ASSERT_TRUE(reference.ok) << reference.message;
+  LinearSolverOptions automatic{LinearSolverKind::Auto, 1e-10, 1000, 0.0};  // crossover 0: multigrid
   automatic.smallestJudged = 0;
-  for (const LinearSolverOptions& options : {LinearSolverOptions{LinearSolverKind::Multigrid, 1e-9, 1000}, automatic}) {
+  for (const LinearSolverOptions& options : {amg, automatic}) {
     auto solver = makeLinearSolver(options);
-    ASSERT_TRUE(solver->takeMatrix(A));
-    const SparseMatrix sizeOnly(A.rows(), A.cols());
+    SparseMatrix taken = A;
+    ASSERT_TRUE(solver->takeMatrix(taken));
+    EXPECT_EQ(taken.rows(), A.rows());
+    EXPECT_EQ(taken.nonZeros(), 0);
     for (int solve = 0; solve < 2; ++solve) {
       Eigen::MatrixXd x = Eigen::MatrixXd::Zero(A.rows(), 1);
-      const SolveReport r = solver->solveColumns(sizeOnly, b, x, true);
+      const SolveReport r = solver->solveColumns(taken, b, x, true);
       ASSERT_TRUE(r.ok) << r.message;
-      EXPECT_LT((b - A * x).norm(), 1e-9 * b.norm()) << nameOf(options.kind) << ", solve " << solve;
+      EXPECT_LT((b - A * x).norm(), 1e-10 * b.norm()) << nameOf(options.kind) << ", solve " << solve;
+      EXPECT_LT((x - expected).norm(), 1e-8 * expected.norm());
+      EXPECT_NEAR(r.iterations, reference.iterations, 1);
     }
   }
-  EXPECT_FALSE(makeLinearSolver({LinearSolverKind::Cholmod})->takeMatrix(A));
-  EXPECT_FALSE(makeLinearSolver({LinearSolverKind::ConjugateGradient})->takeMatrix(A));
+  SparseMatrix kept = A;
+  EXPECT_FALSE(makeLinearSolver({LinearSolverKind::Cholmod})->takeMatrix(kept));
+  EXPECT_FALSE(makeLinearSolver({LinearSolverKind::ConjugateGradient})->takeMatrix(kept));
+  EXPECT_EQ(kept.nonZeros(), A.nonZeros());
 }
 
 // A hierarchy that served one solve, after one that did too, goes with its matrix: a
