@@ -17,10 +17,10 @@ void StokesPressure::carryOver(const ParticleSet& p) {
 
 void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb) {
   // The predictor moves no particle, so the pairs within re hold for every iteration:
-  // found once, without the neighbour list's skin. Each keeps its index and weight (12
-  // bytes); the gradient coefficient is recomputed from the positions where it is used
-  // (keeping it too took 32 bytes a pair, the largest array of a step). Counted first,
-  // then written in place.
+  // found once, without the neighbour list's skin. Each keeps its index (4 bytes); the
+  // weight and the gradient coefficient are recomputed from the positions where they are
+  // used (pairWeight), to the bit what the search found (keeping the weight too took 12
+  // bytes a pair, the coefficient 32). Counted first, then written in place.
   const int n = static_cast<int>(p.size());
   support_.offset.assign(static_cast<std::size_t>(n) + 1, 0);
 #pragma omp parallel for schedule(static)
@@ -31,33 +31,31 @@ void StokesPressure::collectPairs(const ParticleSet& p, const Neighbourhood& nb)
   }
   for (int i = 0; i < n; ++i) support_.offset[i + 1] += support_.offset[i];
   support_.index.resize(support_.offset[n]);
-  weight_.resize(support_.offset[n]);
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     int s = support_.offset[i];
-    forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2&, double, double w) {
-      support_.index[s] = j;
-      weight_[s++] = w;
-    });
+    forEachNeighbour(nb, i, AllNeighbours{}, [&](int j, const Vec2&, double, double) { support_.index[s++] = j; });
   }
 }
 
-void StokesPressure::addMovableNeighbours(const ParticleSet& p, std::size_t i, double& sum, double& weight) const {
-  for (int s = support_.begin(static_cast<int>(i)); s < support_.end(static_cast<int>(i)); ++s) {
+void StokesPressure::addMovableNeighbours(const ParticleSet& p, const Neighbourhood& pairs, int i, double& sum,
+                                          double& weight) const {
+  for (int s = support_.begin(i); s < support_.end(i); ++s) {
     const int j = support_.index[s];
     if (!isMovable(p.kind[j])) continue;
-    sum += weight_[s] * q_[j];
-    weight += weight_[s];
+    const double w = pairWeight(pairs, i, j);
+    sum += w * q_[j];
+    weight += w;
   }
 }
 
-void StokesPressure::extendToWalls(const ParticleSet& p) {
+void StokesPressure::extendToWalls(const ParticleSet& p, const Neighbourhood& pairs) {
   const int n = static_cast<int>(p.size());
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (isMovable(p.kind[i])) continue;
     double sum = 0.0, weight = 0.0;
-    addMovableNeighbours(p, i, sum, weight);
+    addMovableNeighbours(p, pairs, i, sum, weight);
     q_[i] = weight > 0.0 ? sum / weight : 0.0;
   }
 }
@@ -75,8 +73,9 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   const double scale = Kernel::dim / nb.kernel.n0;
   // Pair s of i, d/n0 w r / |r|^2: grad and div of Eq. 3 are sums of it times differences.
   const auto coefficient = [&](int i, int s) {
-    const Vec2 r = pairs.displacement(i, support_.index[s]);
-    return Vec2((scale * weight_[s] / r.squaredNorm()) * r);
+    const int j = support_.index[s];
+    const Vec2 r = pairs.displacement(i, j);
+    return Vec2((scale * pairWeight(pairs, i, j) / r.squaredNorm()) * r);
   };
   // The viscous assembly visits the same pairs: over them it skips none of the skin's.
   viscosity.assemble(p, pairs, nu, Vec2::Zero(), dt);
@@ -87,7 +86,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   ImplicitViscosityReport report;
   long iterations = 0;
   for (int m = 0;; ++m) {
-    extendToWalls(p);
+    extendToWalls(p, pairs);
 #pragma omp parallel for schedule(static)
     for (int i = 0; i < count; ++i) {
       if (!isMovable(p.kind[i])) continue;
@@ -117,7 +116,7 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
     for (int i = 0; i < count; ++i) {
       if (!solving(i)) continue;
       double sum = q_[i], weight = 1.0;
-      addMovableNeighbours(p, i, sum, weight);
+      addMovableNeighbours(p, pairs, i, sum, weight);
       average_[i] = sum / weight;
     }
     q_.swap(average_);
@@ -127,7 +126,6 @@ ImplicitViscosityReport StokesPressure::predict(ParticleSet& p, const Neighbourh
   // Rebuilt in every step: freed now, they are not held beside the pressure step's arrays.
   viscosity.releaseMatrices();
   releaseIfLarge(support_.index);
-  releaseIfLarge(weight_);
   releaseIfLarge(force_);
   releaseIfLarge(average_);
   for (std::size_t i = 0; i < n; ++i)

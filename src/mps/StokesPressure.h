@@ -19,6 +19,7 @@
 // Off by default (fluid.stokes_iterations 0; the straight paths and the T-bifurcation use
 // 4). omega has to suit the scene: next to a moving free-slip wall 0.5 and 0.8 diverge and
 // 0.3 runs; on the straight path at l0 = 0.125 mm 0.8 diverges and 0.5 runs.
+#include <cmath>
 #include <vector>
 
 #include "core/Parallel.h"
@@ -66,13 +67,17 @@ class StokesPressure {
   std::vector<double> byId_;
   std::vector<double> q_, average_;
   std::vector<Vec2> force_;
-  NeighbourList support_;      // the pairs within re, for the iterations and the viscous assembly
-  std::vector<double> weight_;  // w of each pair of support_
+  NeighbourList support_;  // the pairs within re, for the iterations and the viscous assembly
 
   void collectPairs(const ParticleSet& particles, const Neighbourhood& nb);
-  void extendToWalls(const ParticleSet& particles);
+  // w_ij of a pair of support_, as forEachNeighbour computes it.
+  static double pairWeight(const Neighbourhood& pairs, int i, int j) {
+    return pairs.kernel.weight(std::sqrt(pairs.displacement(i, j).squaredNorm()));
+  }
+  void extendToWalls(const ParticleSet& particles, const Neighbourhood& pairs);
   // Adds w_ij Q_j and w_ij over the movable neighbours j of i.
-  void addMovableNeighbours(const ParticleSet& particles, std::size_t i, double& sum, double& weight) const;
+  void addMovableNeighbours(const ParticleSet& particles, const Neighbourhood& pairs, int i, double& sum,
+                            double& weight) const;
 };
 
 }  // namespace fibermps
