@@ -197,7 +197,13 @@ class MultigridSolver final : public LinearSolver {
     std::string problem;
     if (A.rows() == 0 || !A.isCompressed() || !startMpi(problem)) return false;
     matrix_.reset();
+#if HYPRE_RELEASE_NUMBER >= 22600  // the ParCSR internals as checked on hypre 2.26
     matrix_ = std::make_unique<HypreMatrix>(std::move(A));
+#else  // an older hypre: a copy, and A's entries freed after it
+    const Eigen::Index size = A.rows();
+    matrix_ = std::make_unique<HypreMatrix>(static_cast<const SparseMatrix&>(A));
+    SparseMatrix(size, size).swap(A);
+#endif
     return true;
   }
   void unknownsChanged() override { dropHierarchy(); }
