@@ -168,32 +168,41 @@ TEST(AutoSolver, NeverFactorsPastTheLargestDirectSize) {
   expectSolves(*solver, gridLaplacian(60));
 }
 
+// A with its unknowns renumbered: the order reversed from a third of the way on, so a
+// large part of the rows moves.
+SparseMatrix renumbered(const SparseMatrix& A) {
+  Eigen::VectorXi order = Eigen::VectorXi::LinSpaced(A.rows(), 0, static_cast<int>(A.rows()) - 1);
+  std::reverse(order.data() + A.rows() / 3, order.data() + A.rows());
+  Eigen::PermutationMatrix<Eigen::Dynamic> P(order);
+  SparseMatrix B(A.rows(), A.cols());
+  B = A.twistedBy(P);
+  return B;
+}
+
+// The iterations of one solve of M x = b from x = 0, b a ramp from -1 to 2.
+long iterationsFromZero(LinearSolver& solver, const SparseMatrix& M) {
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(M.rows(), -1.0, 2.0);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(M.rows());
+  const SolveReport r = solver.solve(M, b, x);
+  EXPECT_TRUE(r.ok) << r.message;
+  return r.iterations;
+}
+
 // The same system with its unknowns renumbered: a hierarchy kept from the old numbering
 // would precondition the wrong rows; told of the renumbering, amg builds a new one and
 // takes the iterations of a fresh solve.
 TEST(Multigrid, StartsAfreshWhenTheUnknownsChange) {
   if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
   const SparseMatrix A = gridLaplacian(80);
-  Eigen::VectorXi order = Eigen::VectorXi::LinSpaced(A.rows(), 0, static_cast<int>(A.rows()) - 1);
-  std::reverse(order.data() + A.rows() / 3, order.data() + A.rows());  // a large part moves
-  Eigen::PermutationMatrix<Eigen::Dynamic> P(order);
-  SparseMatrix B(A.rows(), A.cols());
-  B = A.twistedBy(P);
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
-  const auto iterations = [&](LinearSolver& solver, const SparseMatrix& M) {
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(M.rows());
-    const SolveReport r = solver.solve(M, b, x);
-    EXPECT_TRUE(r.ok) << r.message;
-    return r.iterations;
-  };
+  const SparseMatrix B = renumbered(A);
   auto fresh = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
-  const long first = iterations(*fresh, A);
-  const long stale = iterations(*fresh, B);  // A's hierarchy on B's rows
+  const long first = iterationsFromZero(*fresh, A);
+  const long stale = iterationsFromZero(*fresh, B);  // A's hierarchy on B's rows
   auto told = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
-  iterations(*told, A);
-  iterations(*told, A);  // a hierarchy that serves several solves: the next is classical too
+  iterationsFromZero(*told, A);
+  iterationsFromZero(*told, A);  // a hierarchy that serves several solves: the next is classical too
   told->unknownsChanged();
-  const long renewed = iterations(*told, B);
+  const long renewed = iterationsFromZero(*told, B);
   EXPECT_GT(stale, 2 * first) << "the kept hierarchy should not fit renumbered rows";
   EXPECT_LE(renewed, first + 1);
   std::printf("fresh %ld, kept across the renumbering %ld, renewed %ld iterations\n", first, stale, renewed);
@@ -293,29 +302,18 @@ TEST(Multigrid, SolvesOnTheArraysOfAMatrixItHasTaken) {
 TEST(Multigrid, DropsAHierarchyOfSingleSolvesWithItsMatrix) {
   if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
   const SparseMatrix A = gridLaplacian(80);
-  Eigen::VectorXi order = Eigen::VectorXi::LinSpaced(A.rows(), 0, static_cast<int>(A.rows()) - 1);
-  std::reverse(order.data() + A.rows() / 3, order.data() + A.rows());
-  Eigen::PermutationMatrix<Eigen::Dynamic> P(order);
-  SparseMatrix B(A.rows(), A.cols());
-  B = A.twistedBy(P);
-  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(A.rows(), -1.0, 2.0);
-  const auto iterations = [&](LinearSolver& solver, const SparseMatrix& M) {
-    Eigen::VectorXd x = Eigen::VectorXd::Zero(M.rows());
-    const SolveReport r = solver.solve(M, b, x);
-    EXPECT_TRUE(r.ok) << r.message;
-    return r.iterations;
-  };
+  const SparseMatrix B = renumbered(A);
   auto single = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
-  iterations(*single, A);
+  iterationsFromZero(*single, A);
   single->unknownsChanged();
-  const long aggressive = iterations(*single, A);  // the second single-solve hierarchy
+  const long aggressive = iterationsFromZero(*single, A);  // the second single-solve hierarchy
   single->releaseMatrix();
-  const long afterRelease = iterations(*single, B);
+  const long afterRelease = iterationsFromZero(*single, B);
   auto repeated = makeLinearSolver({LinearSolverKind::Multigrid, 1e-9, 1000});
-  const long first = iterations(*repeated, A);
-  iterations(*repeated, A);
+  const long first = iterationsFromZero(*repeated, A);
+  iterationsFromZero(*repeated, A);
   repeated->releaseMatrix();
-  const long stale = iterations(*repeated, B);
+  const long stale = iterationsFromZero(*repeated, B);
   std::printf("single solves: %ld, after the release on renumbered rows %ld; repeated: %ld, stale %ld iterations\n",
               aggressive, afterRelease, first, stale);
   EXPECT_LE(afterRelease, aggressive + 1);
