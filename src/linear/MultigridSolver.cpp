@@ -4,7 +4,8 @@
 //
 // Building the hierarchy costs about as much as a solve. A hierarchy is kept for later
 // matrices (the particles move little in a step) while they converge in at most
-// kReuseIterationGrowth times the iterations of the matrix it was built on, plus two: the
+// kReuseIterationGrowth times the iterations of its first solve to the same tolerance,
+// plus two (a step's loose Uzawa solves and its tight last one are judged apart): the
 // solve always runs the current matrix, and the V-cycle's finest smoothing uses it too,
 // only the coarse levels are old. A solve that fails on a kept hierarchy is redone on a
 // new one. A hierarchy is dropped when the caller says the unknowns changed
@@ -241,12 +242,13 @@ class MultigridSolver final : public LinearSolver {
     if (fresh) buildHierarchy(A.rows());
     report = runCg(b, x, fresh ? HYPRE_PtrToSolverFcn(HYPRE_BoomerAMGSetup) : HYPRE_PtrToSolverFcn(keepHierarchy));
     ++served_;
-    if (fresh) {
-      hierarchyRows_ = A.rows();
-      hierarchyIterations_ = report.iterations;
-      return report;
+    if (fresh) hierarchyRows_ = A.rows();
+    const long* baseline = baselineIterations();
+    if (!baseline) {  // the first solve to this tolerance on the hierarchy sets its mark
+      if (report.ok) baseline_.emplace_back(tolerance_, report.iterations);
+      if (report.ok || fresh) return report;
     }
-    const bool aged = report.iterations > kReuseIterationGrowth * hierarchyIterations_ + 2;
+    const bool aged = baseline && report.iterations > kReuseIterationGrowth * *baseline + 2;
     if (report.ok && !aged) return report;
     // The kept hierarchy no longer serves: the next matrix gets a new one, and a failed
     // solve is redone on it now.
@@ -257,7 +259,7 @@ class MultigridSolver final : public LinearSolver {
     report = runCg(b, x, HYPRE_PtrToSolverFcn(HYPRE_BoomerAMGSetup));
     served_ = 1;
     hierarchyRows_ = A.rows();
-    hierarchyIterations_ = report.iterations;
+    if (report.ok) baseline_.emplace_back(tolerance_, report.iterations);
     report.iterations += spent;
     return report;
   }
@@ -299,6 +301,13 @@ class MultigridSolver final : public LinearSolver {
     hierarchy_ = nullptr;
     hierarchyRows_ = -1;
     served_ = 0;
+    baseline_.clear();
+  }
+  // The iterations of the hierarchy's first solve to the current tolerance, if any.
+  const long* baselineIterations() const {
+    for (const auto& [tolerance, iterations] : baseline_)
+      if (tolerance == tolerance_) return &iterations;
+    return nullptr;
   }
 
   SolveReport runCg(const Eigen::VectorXd& b, Eigen::VectorXd& x, HYPRE_PtrToSolverFcn setup) {
@@ -337,7 +346,10 @@ class MultigridSolver final : public LinearSolver {
   std::unique_ptr<HypreMatrix> matrix_;  // the matrix solved last, in hypre's form
   HYPRE_Solver hierarchy_ = nullptr;
   Eigen::Index hierarchyRows_ = -1;
-  long hierarchyIterations_ = 0;  // of the solve that built the hierarchy
+  // Per tolerance, the iterations of the hierarchy's first solve to it: a kept hierarchy
+  // is judged against solves to the same tolerance (a step's Uzawa solves are looser than
+  // its last).
+  std::vector<std::pair<double, long>> baseline_;
   long served_ = 0;               // solves on the current hierarchy
   long lastServed_ = 0;           // solves on the one before it
   std::vector<int> components_;   // setComponents'

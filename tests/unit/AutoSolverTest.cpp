@@ -320,6 +320,24 @@ TEST(Multigrid, DropsAHierarchyOfSingleSolvesWithItsMatrix) {
   EXPECT_GT(stale, 2 * first);
 }
 
+// A kept hierarchy is judged against solves to the same tolerance: a step's loose Uzawa
+// solves take a few iterations, its last one many more, and that is no sign of age. The
+// probe: a renumbered system after them finds the hierarchy still kept (stale on its rows).
+TEST(Multigrid, JudgesAKeptHierarchyBySolvesToTheSameTolerance) {
+  if (!multigridAvailable()) GTEST_SKIP() << "built without hypre";
+  const SparseMatrix A = gridLaplacian(80);
+  const SparseMatrix B = renumbered(A);
+  auto solver = makeLinearSolver({LinearSolverKind::Multigrid, 1e-1, 1000});
+  const long loose = iterationsFromZero(*solver, A);
+  solver->setTolerance(1e-9);
+  const long tight = iterationsFromZero(*solver, A);
+  const long probe = iterationsFromZero(*solver, B);
+  std::printf("to 1e-1 %ld, to 1e-9 %ld iterations on the same hierarchy; renumbered rows then %ld\n", loose, tight,
+              probe);
+  ASSERT_GT(tight, 2 * loose + 2) << "the tight solve must look aged against the loose one";
+  EXPECT_GT(probe, 2 * tight) << "the hierarchy was dropped after the tight solve";
+}
+
 TEST(AutoSolver, DefaultIsAuto) {
   EXPECT_EQ(LinearSolverOptions{}.kind, LinearSolverKind::Auto);
   EXPECT_EQ(std::string(nameOf(LinearSolverKind::Multigrid)), "amg");
