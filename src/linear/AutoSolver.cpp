@@ -53,6 +53,7 @@ class AutoSolver final : public LinearSolver {
     components_ = componentOfUnknown;
     if (iterative_) iterative_->setComponents(components_);
   }
+  void setNodes(const std::vector<int>& nodeOfUnknown) override { cholmod().setNodes(nodeOfUnknown); }
   void setTolerance(double tolerance) override {
     options_.tolerance = tolerance;
     if (iterative_) iterative_->setTolerance(tolerance);

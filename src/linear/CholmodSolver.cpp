@@ -5,6 +5,9 @@
 // again with the same matrix (the implicit viscosity solves one matrix for two components
 // and every Uzawa iteration of a step) it reuses the factor: one comparison of the arrays
 // instead.
+// Told the nodes of a vector system (setNodes: one particle's x and y velocity), it orders
+// the graph of the nodes, a quarter of the entries, and places each node's unknowns
+// together (orderNodes).
 // No residual is computed (a product with the matrix per solve, 3 % of a T-bifurcation
 // step): a factor that failed is reported by CHOLMOD, and a non-finite solution is caught
 // by the step's checks.
@@ -89,16 +92,19 @@ class CholmodFactor {
   CholmodFactor& operator=(const CholmodFactor&) = delete;
 
   // Factors the matrix whose lower triangle is given. last (one flag per unknown, may be
-  // null): the flagged unknowns take the last places of the elimination order.
-  bool factor(cholmod_sparse& A, const std::vector<int>* last) {
-    if (!analyse(A, last)) return false;
+  // null): the flagged unknowns take the last places of the elimination order. node (one
+  // id per unknown, may be null): the unknowns of one node are ordered as one (see
+  // orderNodes); a node with a flagged unknown goes last whole, and all its unknowns are
+  // flagged on return.
+  bool factor(cholmod_sparse& A, std::vector<int>* last, const int* node = nullptr) {
+    if (!analyse(A, last, node)) return false;
     cholmod_factorize(&A, factor_, &common_);
     return common_.status == CHOLMOD_OK && factor_->minor == factor_->n;
   }
 
   // The operations a factor of A would take (CHOLMOD's count from its analysis, which picks
   // the ordering): the symbolic analysis only, no numeric factor. Negative if it failed.
-  double analysedOperations(cholmod_sparse& A) { return analyse(A, nullptr) ? common_.fl : -1.0; }
+  double analysedOperations(cholmod_sparse& A) { return analyse(A, nullptr, nullptr) ? common_.fl : -1.0; }
 
   // The operations the factor took and the entries it holds (CHOLMOD's counts).
   double operations() const { return common_.fl; }
@@ -129,10 +135,16 @@ class CholmodFactor {
   }
 
  private:
-  // The ordering and the symbolic factor (see factor for last).
-  bool analyse(cholmod_sparse& A, const std::vector<int>* last) {
+  // The ordering and the symbolic factor (see factor for last and node).
+  bool analyse(cholmod_sparse& A, std::vector<int>* last, const int* node) {
     cholmod_free_factor(&factor_, &common_);
-    if (last) {
+    if (node) {
+      if (!orderNodes(A, node, last)) return false;
+      common_.nmethods = 1;
+      common_.method[0].ordering = CHOLMOD_GIVEN;
+      common_.postorder = last ? 0 : 1;  // a postorder could move the flagged unknowns off the end
+      factor_ = cholmod_analyze_p(&A, perm_.data(), nullptr, 0, &common_);
+    } else if (last) {
       std::vector<int> member = *last;
       perm_.resize(A.nrow);
       if (!cholmod_camd(&A, nullptr, 0, member.data(), perm_.data(), &common_)) return false;
@@ -148,10 +160,95 @@ class CholmodFactor {
     return factor_ != nullptr;
   }
 
+  // perm_ from an ordering of the graph of A's nodes, each node's unknowns in a row: the
+  // unknowns of one particle (its x and y velocity) have the same neighbours, and AMD on
+  // the node graph (a quarter of the entries with two unknowns a node) finds an order as
+  // good in a fraction of the time.
+  bool orderNodes(cholmod_sparse& A, const int* node, std::vector<int>* last) {
+    const int n = static_cast<int>(A.nrow);
+    const int* start = static_cast<const int*>(A.p);
+    const int* rows = static_cast<const int*>(A.i);
+    // Nodes numbered 0.. in order of their first unknown; their unknowns listed by node.
+    nodeIndex_.assign(n, -1);
+    int nodes = 0;
+    {
+      std::vector<int>& first = nodeWork_;  // node id -> index, over the ids seen
+      first.clear();
+      for (int k = 0; k < n; ++k) {
+        const int id = node[k];
+        if (id >= static_cast<int>(first.size())) first.resize(id + 1, -1);
+        if (first[id] < 0) first[id] = nodes++;
+        nodeIndex_[k] = first[id];
+      }
+    }
+    unknownStart_.assign(nodes + 1, 0);
+    for (int k = 0; k < n; ++k) ++unknownStart_[nodeIndex_[k] + 1];
+    for (int v = 0; v < nodes; ++v) unknownStart_[v + 1] += unknownStart_[v];
+    unknownOfNode_.resize(n);
+    nodeWork_.assign(unknownStart_.begin(), unknownStart_.end() - 1);
+    for (int k = 0; k < n; ++k) unknownOfNode_[nodeWork_[nodeIndex_[k]]++] = k;
+    // The node graph's lower triangle: an entry (i, j) of A joins the nodes of i and j, and
+    // goes to the column of the smaller one; sorted, repeats dropped.
+    std::vector<std::pair<int, int>>& edges = edges_;
+    edges.clear();
+    for (int j = 0; j < n; ++j)
+      for (int k = start[j]; k < start[j + 1]; ++k) {
+        const int a = nodeIndex_[rows[k]], b = nodeIndex_[j];
+        if (a != b) edges.emplace_back(std::max(a, b), std::min(a, b));
+      }
+    graphStart_.assign(nodes + 1, 0);
+    for (const auto& e : edges) ++graphStart_[e.second + 1];
+    for (int v = 0; v < nodes; ++v) graphStart_[v + 1] += graphStart_[v];
+    graphRows_.resize(edges.size());
+    nodeWork_.assign(graphStart_.begin(), graphStart_.end() - 1);
+    for (const auto& e : edges) graphRows_[nodeWork_[e.second]++] = e.first;
+    int written = 0;
+    for (int v = 0; v < nodes; ++v) {  // sorted, repeats dropped, in place
+      const int from = graphStart_[v], to = graphStart_[v + 1];
+      std::sort(graphRows_.begin() + from, graphRows_.begin() + to);
+      graphStart_[v] = written;
+      for (int k = from; k < to; ++k)
+        if (k == from || graphRows_[k] != graphRows_[k - 1]) graphRows_[written++] = graphRows_[k];
+    }
+    graphStart_[nodes] = written;
+    cholmod_sparse G{};
+    G.nrow = G.ncol = nodes;
+    G.nzmax = std::max(written, 1);
+    G.p = graphStart_.data();
+    G.i = graphRows_.data();
+    G.stype = -1;
+    G.itype = CHOLMOD_INT;
+    G.xtype = CHOLMOD_PATTERN;
+    G.dtype = CHOLMOD_DOUBLE;
+    G.sorted = 1;
+    G.packed = 1;
+    nodeOrder_.resize(nodes);
+    bool ok;
+    if (last) {
+      nodeLast_.assign(nodes, 0);
+      for (int k = 0; k < n; ++k)
+        if ((*last)[k]) nodeLast_[nodeIndex_[k]] = 1;
+      for (int k = 0; k < n; ++k) (*last)[k] = nodeLast_[nodeIndex_[k]];
+      ok = cholmod_camd(&G, nullptr, 0, nodeLast_.data(), nodeOrder_.data(), &common_);
+    } else {
+      ok = cholmod_amd(&G, nullptr, 0, nodeOrder_.data(), &common_);
+    }
+    if (!ok) return false;
+    perm_.resize(n);
+    int place = 0;
+    for (int v : nodeOrder_)
+      for (int k = unknownStart_[v]; k < unknownStart_[v + 1]; ++k) perm_[place++] = unknownOfNode_[k];
+    return true;
+  }
+
   cholmod_common common_;
   cholmod_factor* factor_ = nullptr;
   cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
   std::vector<int> perm_;
+  // orderNodes' arrays, kept for the next analysis.
+  std::vector<int> nodeIndex_, nodeWork_, unknownStart_, unknownOfNode_, graphStart_, graphRows_, nodeOrder_,
+      nodeLast_;
+  std::vector<std::pair<int, int>> edges_;
 };
 
 // One part of a cut matrix: its unknowns (global indices, increasing), its factor, and
@@ -159,6 +256,7 @@ class CholmodFactor {
 struct Part {
   std::vector<int> global;
   std::vector<int> nextToSeparator;  // per local unknown
+  std::vector<int> node;             // per local unknown, when the solver has nodes
   int boundary = 0;
   std::vector<int> columnStart, rows;  // its block of the lower triangle
   std::vector<double> values;
@@ -173,6 +271,7 @@ class CholmodSolver final : public DirectSolver {
  public:
   const char* name() const override { return "cholmod"; }
   bool factors(const SparseMatrix&) override { return true; }
+  void setNodes(const std::vector<int>& nodeOfUnknown) override { nodes_ = nodeOfUnknown; }
   double analysedOperationsPerUnknown(const SparseMatrix& A) override {
     if (A.rows() == 0) return 0.0;
     SparseMatrix lower = A.triangularView<Eigen::Lower>();
@@ -232,7 +331,7 @@ class CholmodSolver final : public DirectSolver {
     } else {
       lower_ = A.triangularView<Eigen::Lower>();
       cholmod_sparse whole = viewLower(lower_);
-      ok = whole_.factor(whole, nullptr);
+      ok = whole_.factor(whole, nullptr, nodesOf(A));
     }
     if (!ok) return failed("CHOLMOD factorization failed (" + problem + ")");
     factored_ = true;
@@ -313,7 +412,12 @@ class CholmodSolver final : public DirectSolver {
     }
     cholmod_sparse block = viewLower(np, part.columnStart.data(), part.rows.data(), part.values.data());
     part.problem.clear();
-    if (!part.factor.factor(block, &part.nextToSeparator)) {
+    const int* nodes = nodesOf(A);
+    if (nodes) {
+      part.node.resize(np);
+      for (int k = 0; k < np; ++k) part.node[k] = nodes[part.global[k]];
+    }
+    if (!part.factor.factor(block, &part.nextToSeparator, nodes ? part.node.data() : nullptr)) {
       part.problem = "matrix not positive definite";
       return false;
     }
@@ -381,6 +485,10 @@ class CholmodSolver final : public DirectSolver {
   // transposed both halves in every analysis and factorization).
   SparseMatrix matrix_, lower_;
   bool factored_ = false;
+  std::vector<int> nodes_;  // setNodes'
+  const int* nodesOf(const SparseMatrix& A) const {
+    return static_cast<Eigen::Index>(nodes_.size()) == A.rows() && A.rows() > 0 ? nodes_.data() : nullptr;
+  }
   Bisection cut_;
   double firstPartWeight_ = 1.0;   // BisectionLimits::firstWeight, from the last cut
   long columnsSolved_ = 0;         // with the current cut's factors

@@ -71,6 +71,10 @@ class LinearSolver {
   // component apart (hypre's unknown approach), which the vector systems need; the other
   // methods ignore it.
   virtual void setComponents(const std::vector<int>& componentOfUnknown) { (void)componentOfUnknown; }
+  // The node each unknown of the next systems belongs to (the unknowns of one particle: its
+  // x and y velocity, which have the same neighbours); empty: each its own. CHOLMOD orders
+  // the graph of the nodes instead of the unknowns; the other methods ignore it.
+  virtual void setNodes(const std::vector<int>& nodeOfUnknown) { (void)nodeOfUnknown; }
   // The relative residual |b - Ax| / |b| the iterative methods stop at from the next solve
   // on; a direct solve ignores it.
   virtual void setTolerance(double tolerance) { (void)tolerance; }

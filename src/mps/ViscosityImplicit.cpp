@@ -24,13 +24,19 @@ void ImplicitViscosity::assemble(const ParticleSet& particles, const Neighbourho
   // [x layer, y layer, rotations]; one layer's K is a single component.
   const bool whole = term_ == ViscousTerm::Stress || (assembledFibers_ && !splitSolve_);
   const std::size_t layer = layerRhs_.rows(), rotations = assembledFibers_ ? assembledFibers_->size() : 0;
+  // Its nodes: a layer unknown's x and y rows, and a fiber's rotation with its translation.
   components_.clear();
+  nodes_.clear();
   if (whole) {
     components_.assign(2 * layer + rotations, 2);
     std::fill_n(components_.begin(), layer, 0);
     std::fill_n(components_.begin() + layer, layer, 1);
+    nodes_.resize(2 * layer + rotations);
+    for (std::size_t k = 0; k < nodes_.size(); ++k)
+      nodes_[k] = static_cast<int>(k < 2 * layer ? k % layer : layer - rotations + (k - 2 * layer));
   }
   solver_->setComponents(components_);
+  solver_->setNodes(nodes_);
   unknowns_.update(particles, particleOf_, *solver_);
   // A solver that solves on the matrix's own arrays (amg) takes them now: no copy is made,
   // and ours keeps only its size.

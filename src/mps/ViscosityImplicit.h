@@ -100,6 +100,7 @@ class ImplicitViscosity {
   std::vector<int> unknownOf_, particleOf_;
   UnknownSet unknowns_;  // particleOf_'s particles, for the solver's kept setup
   std::vector<int> components_;  // of the solved system's unknowns (LinearSolver::setComponents)
+  std::vector<int> nodes_;       // and their particles' (LinearSolver::setNodes)
   MatrixEntries triplets_;  // with fibers: the mass terms, ahead of the pair rows
   RowBuffers<MatrixEntry> rowBuffers_;  // the assembly's per-thread rows
   SparseAssemblyBuffers assembly_;

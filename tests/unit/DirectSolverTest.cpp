@@ -129,6 +129,39 @@ TEST(DirectSolver, CutFactorSolvesAsOneFactorDoes) {
   EXPECT_EQ(solved[0], solved[1]) << "the thread count changed the result";
 }
 
+// A two-component system over A's pattern, [x layer; y layer] = kron([2 1; 1 2], A), its
+// nodes (unknowns k and k + n, one particle's x and y) told to the solver: CHOLMOD orders
+// the nodes' graph and solves as the one factor does, cut (the T) and whole (a square).
+TEST(DirectSolver, OrdersTheNodesOfAVectorSystem) {
+  for (const SparseMatrix& A : {tShapedMatrix(), particleMatrix(30, 30, [](int, int) { return true; }, 3)}) {
+    const Eigen::Index n = A.rows();
+    std::vector<Eigen::Triplet<double>> entries;
+    for (int c = 0; c < A.outerSize(); ++c)
+      for (SparseMatrix::InnerIterator it(A, c); it; ++it)
+        for (int p = 0; p < 2; ++p)
+          for (int q = 0; q < 2; ++q)
+            entries.emplace_back(p * n + it.row(), q * n + c, (p == q ? 2.0 : 1.0) * it.value());
+    SparseMatrix M(2 * n, 2 * n);
+    M.setFromTriplets(entries.begin(), entries.end());
+    M.makeCompressed();
+    std::vector<int> nodes(2 * n);
+    for (Eigen::Index k = 0; k < 2 * n; ++k) nodes[k] = static_cast<int>(k % n);
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(2 * n, -1.0, 2.0);
+    Eigen::SimplicialLLT<SparseMatrix> reference(M);
+    ASSERT_EQ(reference.info(), Eigen::Success);
+    const Eigen::VectorXd expected = reference.solve(b);
+    for (LinearSolverKind kind : {LinearSolverKind::Cholmod, LinearSolverKind::Auto}) {
+      auto solver = makeLinearSolver({kind, 1e-12, 100, 1e12});  // auto: crossover far up, it factors
+      solver->setNodes(nodes);
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
+      const SolveReport r = solver->solve(M, b, x);
+      ASSERT_TRUE(r.ok) << r.message;
+      EXPECT_STREQ(solver->methodFor(M.rows()), "cholmod");
+      EXPECT_LT((x - expected).norm(), 1e-10 * expected.norm()) << 2 * n << " unknowns, " << nameOf(kind);
+    }
+  }
+}
+
 TEST(DirectSolver, RefusesAMatrixThatIsNotPositiveDefinite) {
   SparseMatrix A = tShapedMatrix();
   A.coeffRef(4000, 4000) = -1.0;  // in the crossing channel, far from the cut
