@@ -162,6 +162,19 @@ TEST(DirectSolver, OrdersTheNodesOfAVectorSystem) {
   }
 }
 
+// Nodes that no entry joins (a diagonal system) leave the node graph without an edge.
+TEST(DirectSolver, OrdersNodesThatNothingJoins) {
+  SparseMatrix D(6, 6);
+  for (int k = 0; k < 6; ++k) D.insert(k, k) = 1.0 + k;
+  D.makeCompressed();
+  auto solver = makeLinearSolver({LinearSolverKind::Cholmod, 0.0, 0});
+  solver->setNodes({0, 1, 2, 0, 1, 2});
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(6);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(6);
+  ASSERT_TRUE(solver->solve(D, b, x).ok);
+  for (int k = 0; k < 6; ++k) EXPECT_DOUBLE_EQ(x[k], 1.0 / (1.0 + k));
+}
+
 TEST(DirectSolver, RefusesAMatrixThatIsNotPositiveDefinite) {
   SparseMatrix A = tShapedMatrix();
   A.coeffRef(4000, 4000) = -1.0;  // in the crossing channel, far from the cut
