@@ -161,9 +161,8 @@ class CholmodFactor {
   }
 
   // perm_ from an ordering of the graph of A's nodes, each node's unknowns in a row: the
-  // unknowns of one particle (its x and y velocity) have the same neighbours, and AMD on
-  // the node graph (a quarter of the entries with two unknowns a node) finds an order as
-  // good in a fraction of the time.
+  // unknowns of one particle (its x and y velocity) have the same neighbours, so the node
+  // graph (a quarter of the entries with two unknowns a node) is cheaper to order.
   bool orderNodes(cholmod_sparse& A, const int* node, std::vector<int>* last) {
     const int n = static_cast<int>(A.nrow);
     const int* start = static_cast<const int*>(A.p);
