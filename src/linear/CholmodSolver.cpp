@@ -38,7 +38,8 @@ namespace {
 // Below this many unknowns one factor on one core is cheap enough.
 constexpr int kSplitFrom = 3000;
 
-// The lower triangle of a symmetric n x n matrix in compressed columns, as CHOLMOD reads it.
+// The lower triangle of a symmetric n x n matrix in compressed columns, as CHOLMOD reads it
+// (values null: its pattern alone).
 cholmod_sparse viewLower(int n, int* columnStart, int* rows, double* values) {
   cholmod_sparse A{};
   A.nrow = A.ncol = n;
@@ -48,7 +49,7 @@ cholmod_sparse viewLower(int n, int* columnStart, int* rows, double* values) {
   A.x = values;
   A.stype = -1;
   A.itype = CHOLMOD_INT;
-  A.xtype = CHOLMOD_REAL;
+  A.xtype = values ? CHOLMOD_REAL : CHOLMOD_PATTERN;
   A.dtype = CHOLMOD_DOUBLE;
   A.sorted = 1;
   A.packed = 1;
@@ -210,17 +211,7 @@ class CholmodFactor {
         if (k == from || graphRows_[k] != graphRows_[k - 1]) graphRows_[written++] = graphRows_[k];
     }
     graphStart_[nodes] = written;
-    cholmod_sparse G{};
-    G.nrow = G.ncol = nodes;
-    G.nzmax = std::max(written, 1);
-    G.p = graphStart_.data();
-    G.i = graphRows_.data();
-    G.stype = -1;
-    G.itype = CHOLMOD_INT;
-    G.xtype = CHOLMOD_PATTERN;
-    G.dtype = CHOLMOD_DOUBLE;
-    G.sorted = 1;
-    G.packed = 1;
+    cholmod_sparse G = viewLower(nodes, graphStart_.data(), graphRows_.data(), nullptr);
     nodeOrder_.resize(nodes);
     bool ok;
     if (last) {
