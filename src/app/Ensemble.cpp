@@ -19,6 +19,7 @@
 #include "analysis/OrientationPlot.h"
 #include "analysis/RegionOrientation.h"
 #include "cluster/Cluster.h"
+#include "core/Parallel.h"
 #include "io/AtomicFile.h"
 #include "scene/SceneLoader.h"
 
@@ -151,7 +152,9 @@ int runEnsemble(const EnsembleOptions& options) {
   // Ranks on one machine share its cores.
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / cluster.localSize());
   const int jobs = options.jobs > 0 ? options.jobs : cores;
-  const int threads = options.threads > 0 ? options.threads : std::max(1, cores / jobs);
+  const int threads = options.threads > 0             ? options.threads
+                      : threadsFromEnvironment() > 0 ? threadsFromEnvironment()
+                                                     : std::max(1, cores / jobs);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
 
   std::vector<std::string> runDirs;

@@ -49,8 +49,9 @@ const char* kUsage =
     "  fit-ci  the interaction coefficient C_I of each region of a run or ensemble whose\n"
     "          scene has analysis.orientation_model: where the model's a11 meets the\n"
     "          fibers' (table, and the chart RESULT_DIR/fit_ci.svg)\n"
-    "  --threads  threads for the per-particle loops of a run (default: every core;\n"
-    "          ensemble: the cores shared between the jobs); results do not depend on it\n"
+    "  --threads  threads for the per-particle loops of a run (default: OMP_NUM_THREADS\n"
+    "          when set, else every core; ensemble: the cores shared between the jobs);\n"
+    "          results do not depend on it\n"
     "  --set   override one scene value before validation, e.g. --set time.end=0.5\n"
     "          or --set geometry.fluid_blocks.0.velocity=[1,0]\n"
     "\n"
@@ -66,7 +67,7 @@ struct Arguments {
   std::string command, scenePath, outputDir;
   std::vector<std::string> overrides;
   bool quiet = false, printScene = false, printKeys = false;
-  int threads = 0;  // 0: every core
+  int threads = 0;  // 0: OMP_NUM_THREADS, else every core
   double checkpointEvery = 0.0;
 };
 

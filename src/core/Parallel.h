@@ -13,8 +13,12 @@
 
 namespace fibermps {
 
-// n <= 0: every core (OpenMP's default). The count holds for the whole process.
+// n <= 0: OMP_NUM_THREADS when it is set to a whole number >= 1, every core otherwise. The
+// count holds for the whole process.
 void setThreadCount(int n);
+// OMP_NUM_THREADS as a whole number >= 1 (its first entry, as OpenMP reads a list); 0 when
+// it is unset or not one.
+int threadsFromEnvironment();
 int threadCount();
 // The calling thread's number inside a parallel region (0 outside), and the size of its
 // team (1 outside; OpenMP may give a region fewer threads than asked for).

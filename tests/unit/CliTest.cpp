@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -116,6 +117,28 @@ TEST_F(Cli, RunWritesFramesSeriesAndSummary) {
   EXPECT_NE(summary.find("\"status\": \"ok\""), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"pressure solve\""), std::string::npos);
   EXPECT_EQ(summary.find("\"rigid\""), std::string::npos);  // no fibers, no rigid stage
+}
+
+// Without --threads a run takes OMP_NUM_THREADS (as any OpenMP program would), with it
+// the flag; summary.json records the count the run used.
+TEST_F(Cli, ThreadsComeFromTheFlagOrOmpNumThreads) {
+  const fs::path s = scene(kTank);
+  const auto threadsOf = [&](const std::string& extra, const char* environment) {
+    if (environment)
+      ::setenv("OMP_NUM_THREADS", environment, 1);
+    else
+      ::unsetenv("OMP_NUM_THREADS");
+    const fs::path out = dir / "threads";
+    const int status = run("run " + s.string() + " --quiet --out " + out.string() + extra, log);
+    ::unsetenv("OMP_NUM_THREADS");
+    EXPECT_EQ(status, 0) << read(log);
+    return nlohmann::json::parse(read(out / "summary.json")).at("threads").get<int>();
+  };
+  EXPECT_EQ(threadsOf("", "3"), 3);
+  EXPECT_EQ(threadsOf(" --threads 2", "3"), 2);
+  EXPECT_EQ(threadsOf("", "1"), 1);
+  EXPECT_EQ(threadsOf("", nullptr), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
+  EXPECT_EQ(threadsOf("", "many"), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 }
 
 TEST_F(Cli, UnstableRunExitsWith3WithDiagnosisAndLastGoodFrame) {
