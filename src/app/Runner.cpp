@@ -14,6 +14,7 @@
 #include "app/Observers.h"
 #include "app/ProgressLine.h"
 #include "app/Simulation.h"
+#include "core/HeapPolicy.h"
 #include "core/Kernel.h"
 #include "core/Parallel.h"
 #include "io/AtomicFile.h"
@@ -401,6 +402,7 @@ class RunLoop {
         stats.implicitViscositySteps ? double(stats.viscosityIterationsTotal) / stats.implicitViscositySteps : 0.0;
     summary_.peakMemoryMiB = peakMemoryMiB();
     summary_.threads = threadCount();
+    summary_.hugePages = heapOnHugePages();
     summary_.wallSeconds = wallBefore_ + secondsSince(wallStart_);
     if (!writeFileAtomically((dir_ / "summary.json").string(), summaryToJson(summary_)) && code == 0) return 1;
     return code;

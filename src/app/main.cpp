@@ -299,6 +299,7 @@ int main(int argc, char** argv) {
     return 0;
   }
 
+  restartOnHugePagesIfLarge(static_cast<long>(loaded.geometry.particles.size()), argv);
   setThreadCount(a.threads);
   RunOptions options;
   options.outputDir = a.outputDir.empty() ? (std::filesystem::path("out") / loaded.scene.name).string()

@@ -12,4 +12,23 @@ namespace fibermps {
 // main; a no-op where the C library is not glibc.
 void keepLargeBuffersInHeap();
 
+// From about 5e4 particles a step's largest buffers are over the mmap threshold and mapped
+// afresh every step; on transparent huge pages their page faults and TLB misses are 512
+// times fewer (the scale benchmark's mold: 8-10 % less time a step at 7e4-4e5 particles,
+// 25 % at 1e6; 1-3 % more peak memory), while smaller runs, whose buffers stay in the
+// heap, gain nothing. glibc puts its heap there only with the tunable
+// glibc.malloc.hugetlb=1, which it reads when a program starts. So for a run of at least
+// kHugePageParticles this execs the program again (argv as given) with the tunable added
+// to GLIBC_TUNABLES, when the kernel gives huge pages only where asked
+// (/sys/kernel/mm/transparent_hugepage/enabled is "madvise") and GLIBC_TUNABLES does not
+// name malloc.hugetlb already (a user's own choice, and the restarted run's). Returns
+// only when it did not restart (where it does not apply, or exec failed); nothing may
+// have been written before it is called.
+inline constexpr long kHugePageParticles = 50000;
+void restartOnHugePagesIfLarge(long particles, char** argv);
+
+// Whether large buffers of this process land on transparent huge pages: the kernel's mode
+// is "always", or it is "madvise" and glibc.malloc.hugetlb=1 is in GLIBC_TUNABLES.
+bool heapOnHugePages();
+
 }  // namespace fibermps

@@ -20,6 +20,7 @@ struct RunSummary {
   double endTime = 0.0;
   double wallSeconds = 0.0;
   int threads = 1;  // for the per-particle loops
+  bool hugePages = false;  // the heap on transparent huge pages (core/HeapPolicy.h)
   std::vector<std::pair<std::string, double>> stageSeconds;
   std::vector<std::string> stages;  // stages built for this scene, in step order
   std::string viscosityScheme;     // as the scene asked: auto, explicit or implicit

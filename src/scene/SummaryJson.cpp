@@ -24,6 +24,7 @@ std::string summaryToJson(const RunSummary& s) {
   j["end_time"] = s.endTime;
   j["wall_seconds"] = s.wallSeconds;
   j["threads"] = s.threads;
+  j["huge_pages"] = s.hugePages;
   j["steps_per_second"] = s.wallSeconds > 0 ? s.steps / s.wallSeconds : 0.0;
   j["stages"] = s.stages;
   nlohmann::ordered_json stages;

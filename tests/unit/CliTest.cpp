@@ -141,6 +141,33 @@ TEST_F(Cli, ThreadsComeFromTheFlagOrOmpNumThreads) {
   EXPECT_EQ(threadsOf("", "many"), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 }
 
+// A run of kHugePageParticles or more restarts itself with glibc's heap on transparent
+// huge pages where the kernel gives them only when asked (core/HeapPolicy.h); a small run
+// and a user's own GLIBC_TUNABLES are left alone. summary.json says which it got.
+TEST_F(Cli, LargeRunsPutTheHeapOnHugePages) {
+  std::string line;
+  std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), line);
+  const bool always = line.find("[always]") != std::string::npos;
+  const bool madvise = line.find("[madvise]") != std::string::npos;
+  const fs::path s = scene(kTank);
+  const auto hugePages = [&](const std::string& extra) {
+    const fs::path out = dir / "pages";
+    EXPECT_EQ(run("run " + s.string() + " --quiet --out " + out.string() + extra, log), 0) << read(log);
+    const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
+    return std::make_pair(summary.at("huge_pages").get<bool>(), summary.at("particles").at("fluid").get<long>());
+  };
+  // 55 611 resin particles, one step.
+  const std::string large = " --set particles.spacing=3e-4 --set time.end=1e-5 --set time.dt_max=1e-5 --set output.every=1e-5";
+  ::unsetenv("GLIBC_TUNABLES");
+  const auto [largeOnPages, largeCount] = hugePages(large);
+  EXPECT_GE(largeCount, 50000);
+  EXPECT_EQ(largeOnPages, always || madvise);
+  EXPECT_EQ(hugePages("").first, always);
+  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=0", 1);
+  EXPECT_EQ(hugePages(large).first, always);
+  ::unsetenv("GLIBC_TUNABLES");
+}
+
 TEST_F(Cli, UnstableRunExitsWith3WithDiagnosisAndLastGoodFrame) {
   const fs::path out = dir / "out";
   // A tiny number-density bound makes the first compressed step count as a blow-up.
