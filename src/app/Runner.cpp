@@ -473,6 +473,7 @@ int resumeRun(const RunOptions& options, RunSummary& summary) {
   if (!loaded.ok())
     return refuse(path + ": its scene is not valid for this fibermps" + (overrides.empty() ? "" : " with --end") +
                   ": " + loaded.errors.front().line());
+  if (options.sceneRead) options.sceneRead(static_cast<long>(loaded.geometry.particles.size()));
   const int code = RunLoop(loaded, resumed, summary).run(&in);
   if (code == 2) summary.message = path + ": " + summary.message;
   return code;

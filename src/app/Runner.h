@@ -1,6 +1,7 @@
 #pragma once
 // Runs a validated scene to its end time: the time loop, the output schedule, the
 // summary. Returns the process exit code (0 ok, 3 unstable, 1 other failure).
+#include <functional>
 #include <string>
 
 #include "core/RunSummary.h"
@@ -19,6 +20,9 @@ struct RunOptions {
   int stopAfterCheckpoints = 0;
   // resume: a new time.end for the resumed run (0: the checkpoint's scene's).
   double endTime = 0.0;
+  // resume: called with the particles of the checkpoint's scene at its start once that
+  // scene is read, before anything is written (main restarts a large run on huge pages).
+  std::function<void(long particles)> sceneRead;
 };
 
 // The checkpoint a run in DIR writes.

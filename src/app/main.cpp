@@ -236,6 +236,7 @@ int main(int argc, char** argv) {
     options.outputDir = dir;
     options.quiet = quiet;
     options.endTime = end;
+    options.sceneRead = [argv](long particles) { restartOnHugePagesIfLarge(particles, argv); };
     RunSummary summary;
     const int code = resumeRun(options, summary);
     printOutcome(summary, dir, quiet, code);

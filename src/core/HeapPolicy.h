@@ -12,11 +12,11 @@ namespace fibermps {
 // main; a no-op where the C library is not glibc.
 void keepLargeBuffersInHeap();
 
-// From about 5e4 particles a step's largest buffers are over the mmap threshold and mapped
-// afresh every step; on transparent huge pages their page faults and TLB misses are 512
-// times fewer (the scale benchmark's mold: 8-10 % less time a step at 7e4-4e5 particles,
-// 25 % at 1e6; 1-3 % more peak memory), while smaller runs, whose buffers stay in the
-// heap, gain nothing. glibc puts its heap there only with the tunable
+// In runs of a few 1e4 particles and more a step's largest buffers are over the mmap
+// threshold and mapped afresh every step; on transparent huge pages their page faults and
+// TLB misses are 512 times fewer (the scale benchmark's mold: 3 % less time a step at 3.7e4
+// particles, 8-10 % at 7e4-4e5, 25 % at 1e6; 0-5 % more peak memory), while the smallest
+// runs, whose buffers stay in the heap, gain nothing or lose. glibc puts its heap there only with the tunable
 // glibc.malloc.hugetlb=1, which it reads when a program starts. So for a run of at least
 // kHugePageParticles this execs the program again (argv as given) with the tunable added
 // to GLIBC_TUNABLES, when the kernel gives huge pages only where asked

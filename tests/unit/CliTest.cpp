@@ -141,9 +141,10 @@ TEST_F(Cli, ThreadsComeFromTheFlagOrOmpNumThreads) {
   EXPECT_EQ(threadsOf("", "many"), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 }
 
-// A run of kHugePageParticles or more restarts itself with glibc's heap on transparent
-// huge pages where the kernel gives them only when asked (core/HeapPolicy.h); a small run
-// and a user's own GLIBC_TUNABLES are left alone. summary.json says which it got.
+// A run (or a resume) of kHugePageParticles or more restarts itself with glibc's heap on
+// transparent huge pages where the kernel gives them only when asked (core/HeapPolicy.h);
+// a small run and a user's own GLIBC_TUNABLES are left alone. summary.json says which it
+// got.
 TEST_F(Cli, LargeRunsPutTheHeapOnHugePages) {
   std::string line;
   std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), line);
@@ -156,12 +157,17 @@ TEST_F(Cli, LargeRunsPutTheHeapOnHugePages) {
     const nlohmann::json summary = nlohmann::json::parse(read(out / "summary.json"));
     return std::make_pair(summary.at("huge_pages").get<bool>(), summary.at("particles").at("fluid").get<long>());
   };
-  // 55 611 resin particles, one step.
-  const std::string large = " --set particles.spacing=3e-4 --set time.end=1e-5 --set time.dt_max=1e-5 --set output.every=1e-5";
+  // 55 611 resin particles, two steps.
+  const std::string large = " --set particles.spacing=3e-4 --set time.end=2e-5 --set time.dt_max=1e-5 --set output.every=1e-5";
   ::unsetenv("GLIBC_TUNABLES");
-  const auto [largeOnPages, largeCount] = hugePages(large);
+  const auto [largeOnPages, largeCount] = hugePages(large + " --checkpoint-every 1e-5");
   EXPECT_GE(largeCount, 50000);
   EXPECT_EQ(largeOnPages, always || madvise);
+  // resume decides by the checkpoint's scene.
+  const fs::path pages = dir / "pages";
+  ASSERT_TRUE(fs::exists(pages / "checkpoint.bin"));
+  EXPECT_EQ(run("resume " + pages.string() + " --end 3e-5 --quiet", log), 0) << read(log);
+  EXPECT_EQ(nlohmann::json::parse(read(pages / "summary.json")).at("huge_pages").get<bool>(), always || madvise);
   EXPECT_EQ(hugePages("").first, always);
   ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=0", 1);
   EXPECT_EQ(hugePages(large).first, always);
