@@ -14,16 +14,16 @@ void keepLargeBuffersInHeap();
 
 // In runs of a few 1e4 particles and more a step's largest buffers are over the mmap
 // threshold and mapped afresh every step; on transparent huge pages their page faults and
-// TLB misses are 512 times fewer (the scale benchmark's mold: 3 % less time a step at 3.7e4
-// particles, 8-10 % at 7e4-4e5, 25 % at 1e6; 0-5 % more peak memory), while the smallest
-// runs, whose buffers stay in the heap, gain nothing or lose. glibc puts its heap there only with the tunable
-// glibc.malloc.hugetlb=1, which it reads when a program starts. So for a run of at least
-// kHugePageParticles this execs the program again (argv as given) with the tunable added
-// to GLIBC_TUNABLES, when the kernel gives huge pages only where asked
-// (/sys/kernel/mm/transparent_hugepage/enabled is "madvise") and GLIBC_TUNABLES does not
-// name malloc.hugetlb already (a user's own choice, and the restarted run's). Returns
-// only when it did not restart (where it does not apply, or exec failed); nothing may
-// have been written before it is called.
+// TLB misses are 512 times fewer (the scale benchmark's mold: 3 % less time a step at
+// 3.7e4 particles, 8-10 % at 7e4-4e5, 25 % at 1e6; 0-5 % more peak memory), while the
+// smallest runs, whose buffers stay in the heap, gain nothing or lose. glibc puts its heap
+// there only with the tunable glibc.malloc.hugetlb=1, which it reads when a program
+// starts. So for a run of at least kHugePageParticles this execs the program again (argv
+// as given) with the tunable added to GLIBC_TUNABLES, when the kernel gives huge pages
+// only where asked (/sys/kernel/mm/transparent_hugepage/enabled is "madvise") and
+// GLIBC_TUNABLES does not name malloc.hugetlb already (a user's own choice, and the
+// restarted run's). Returns only when it did not restart (where it does not apply, or
+// exec failed); nothing may have been written before it is called.
 inline constexpr long kHugePageParticles = 50000;
 void restartOnHugePagesIfLarge(long particles, char** argv);
 
