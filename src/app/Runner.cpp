@@ -190,6 +190,9 @@ class RunLoop {
   int loop(bool resumed) {
     std::signal(SIGINT, onInterrupt);
     std::signal(SIGTERM, onInterrupt);
+    // The scene as run, every default filled in: `fibermps run DIR/scene.json` repeats it.
+    if (!writeFileAtomically((dir_ / "scene.json").string(), scene_.resolvedJson + "\n"))
+      return finish("error", "cannot write " + (dir_ / "scene.json").string(), 1);
     if (!resumed) {
       removeStaleFrames(dir_);
       writeFrame(particles_, simulation_.fibers(), 0.0);

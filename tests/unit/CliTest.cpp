@@ -174,6 +174,19 @@ TEST_F(Cli, LargeRunsPutTheHeapOnHugePages) {
   ::unsetenv("GLIBC_TUNABLES");
 }
 
+// A run leaves the scene it ran, every default filled in, as DIR/scene.json; running
+// that file again gives byte-identical frames.
+TEST_F(Cli, RunWritesTheResolvedSceneThatRepeatsIt) {
+  const fs::path first = dir / "first", again = dir / "again";
+  ASSERT_EQ(run("run " + scene(kTank).string() + " --quiet --out " + first.string(), log), 0) << read(log);
+  const nlohmann::json resolved = nlohmann::json::parse(read(first / "scene.json"));
+  EXPECT_EQ(resolved.at("pressure").at("tolerance").get<double>(), 1e-8);  // a default the tank does not set
+  EXPECT_EQ(resolved.at("time").at("end").get<double>(), 0.01);
+  ASSERT_EQ(run("run " + (first / "scene.json").string() + " --quiet --out " + again.string(), log), 0) << read(log);
+  for (const char* frame : {"frames/frame_000000.vtp", "frames/frame_000002.vtp"})
+    EXPECT_EQ(read(first / frame), read(again / frame)) << frame;
+}
+
 TEST_F(Cli, UnstableRunExitsWith3WithDiagnosisAndLastGoodFrame) {
   const fs::path out = dir / "out";
   // A tiny number-density bound makes the first compressed step count as a blow-up.
