@@ -152,9 +152,10 @@ int runEnsemble(const EnsembleOptions& options) {
   // Ranks on one machine share its cores.
   const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) / cluster.localSize());
   const int jobs = options.jobs > 0 ? options.jobs : cores;
-  const int threads = options.threads > 0             ? options.threads
-                      : threadsFromEnvironment() > 0 ? threadsFromEnvironment()
-                                                     : std::max(1, cores / jobs);
+  const int fromEnvironment = threadsFromEnvironment();
+  const int threads = options.threads > 0    ? options.threads
+                      : fromEnvironment > 0 ? fromEnvironment
+                                            : std::max(1, cores / jobs);
   const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
 
   std::vector<std::string> runDirs;
