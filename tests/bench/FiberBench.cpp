@@ -11,6 +11,12 @@
 //     0.195, 0.2, 0.205 and 0.21 (runs that differ by round-off): the first half-turn and
 //     the period against Jeffery's, and the RMS angle error against Eq. 16 over one whole
 //     period, from 90 degrees through both flips.
+//        bench_fibers --aligned [N...]   (default 10 20 40; about 25 min, 40 most of it)
+//     instead: the fiber of jeffery_arN.json (r_e = N) started near alignment, at 40 / N
+//     degrees, for 0.02 s (N = 40 at Courant 0.6): how much longer it takes from its angle
+//     after 100 steps to its last than Jeffery's equation, where a fiber turns at only
+//     about gamma_dot / (N^2 + 1) and a small error in the fitted flow shows most.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -97,6 +103,31 @@ void rigidCost(int fibers) {
   std::filesystem::remove(path);
 }
 
+// Jeffery's time from phi0 to phi1 (radians, turning towards and through alignment):
+// tan phi = tan theta / r with theta turning at gamma_dot r / (r^2 + 1).
+double jefferyTime(double r, double phi0, double phi1) {
+  const double theta0 = std::atan(r * std::tan(phi0)), theta1 = std::atan(r * std::tan(phi1));
+  return (theta0 - theta1) * (r * r + 1) / (kShear * r);
+}
+
+void aligned(int n) {
+  const double start = 40.0 / n;
+  std::vector<std::string> overrides = {"time.end=0.02", "fibers.explicit=[{\"center\": [0.125e-3, 0], \"angle_deg\": " +
+                                                             std::to_string(start) + "}]"};
+  if (n >= 40) overrides.push_back("time.courant=0.6");
+  std::filesystem::path dir;
+  const RunSummary s =
+      testing::runSceneFile(testing::sceneFile("jeffery_ar" + std::to_string(n) + ".json"), overrides, dir);
+  const testing::Orbit o = testing::readOrbit(dir / "jeffery.csv");
+  std::filesystem::remove_all(dir);
+  const std::size_t from = std::min<std::size_t>(100, o.time.size() - 1), to = o.time.size() - 1;
+  const double taken = o.time[to] - o.time[from];
+  const double due = jefferyTime(n, o.angle[from] * M_PI / 180, o.angle[to] * M_PI / 180);
+  std::printf("%6d %8ld %10.1f %9.3f %9.3f %12.5f %12.5f %+10.2f%%  %s\n", n, s.steps, s.wallSeconds, o.angle[from],
+              o.angle[to], taken, due, 100 * (taken / due - 1), s.status.c_str());
+  std::fflush(stdout);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -108,6 +139,16 @@ int main(int argc, char** argv) {
     std::printf("Jeffery orbits of one 4-particle fiber, jeffery_ar4.json, shear 500 1/s\n%6s %8s %8s %10s %14s %11s %12s  %s\n",
                 "r_e", "Courant", "steps", "wall s", "half-turn err", "period err", "RMS deg", "status");
     for (double re : ratios) scatter(re);
+    return 0;
+  }
+  if (argc > 1 && std::string(argv[1]) == "--aligned") {
+    std::vector<int> lengths;
+    for (int a = 2; a < argc; ++a) lengths.push_back(std::atoi(argv[a]));
+    if (lengths.empty()) lengths = {10, 20, 40};
+    std::printf("One fiber of N particles, r_e = N, near alignment in shear 500 1/s (jeffery_arN.json)\n"
+                "%6s %8s %10s %9s %9s %12s %12s %11s  %s\n", "N", "steps", "wall s", "from deg", "to deg", "taken s",
+                "Jeffery s", "longer", "status");
+    for (int n : lengths) aligned(n);
     return 0;
   }
   std::vector<int> ratios;
