@@ -105,7 +105,8 @@ int fiberAmbientFlow(const Neighbourhood& nb, const ParticleSet& particles, cons
       // The axis at the particles' provisional positions, relative to the centre at r^k.
       const Vec2 a = nb.domain.minimumImage(particles.position[members[start[f]]] - fiber.centre);
       const Vec2 b = nb.domain.minimumImage(particles.position[members[start[f + 1] - 1]] - fiber.centre);
-      const double radius = std::max(kFitRadius, double(start[f + 1] - start[f])) * l0;  // fiber length N l0
+      const double axis = double(start[f + 1] - start[f] - 1);  // (N - 1) l0, end centre to end centre
+      const double radius = std::max(kFitRadius, kFitRadiusPerAxis * axis) * l0;
       points.clear();
       // A flood fill over the neighbour list from the fiber's particles, through the
       // particles within the fit radius of its axis; the movable ones beyond kFitInner

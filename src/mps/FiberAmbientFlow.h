@@ -18,9 +18,13 @@
 //   alignment turns at only gamma_dot / (r_e^2 + 1).
 // - The shell within kFitInner is left out: the fluid next to the fiber moves with the
 //   fiber's own rotation in the predictor.
-// - The fit radius is the fiber's length (N l0), and at least kFitRadius: a rigid fiber
-//   disturbs the flow around it over about its own length, and a fit over re alone carries
-//   the particle-scale noise into L.
+// - The fit radius is twice the fiber's axis ((N - 1) l0, from end centre to end centre),
+//   and at least kFitRadius (a fit over re alone carries the particle-scale noise into L).
+//   A rigid fiber disturbs the flow over about its own length; the shells' extrapolation
+//   leaves part of it, more as the fiber's Reynolds number rho gamma_dot L^2 / mu grows, and
+//   less the farther the fit reaches: near alignment in the 500 1/s shear box a 20-particle
+//   fiber turns 3.9 % slower than Jeffery at two axes, 13.7 % at one fiber length
+//   (docs/benchmarks.md).
 #include <vector>
 
 #include "core/FiberSet.h"
@@ -32,6 +36,7 @@ namespace fibermps {
 
 constexpr double kFitInner = 2.0;   // in l0
 constexpr double kFitRadius = 6.0;  // in l0, the least fit radius
+constexpr double kFitRadiusPerAxis = 2.0;  // the fit radius in fiber axes, above kFitRadius
 
 // out[f] for every fiber. The particles are found by a flood fill over nb.list from the
 // fiber's particles through those within the fit radius. Returns how many fibers could not

@@ -67,7 +67,7 @@ TEST(Jeffery, InfiniteAspectRatioTurnsLikeALineAndNeverFlips) {
 // by round-off scatter by +-0.5 % in period, so the 4-particle cases run at Courant 0.19,
 // 0.2 and 0.21 and the median RMS is held to 2 deg. Measured: r_e 4 0.22-0.96 deg; r_e 10
 // on 4 particles 0.67-2.13 deg (1.25, 0.86, 2.13, 0.67, 1.34 at Courant 0.19-0.21), periods
-// -0.43 to +0.46 %; on 10 particles (Courant 0.2) +0.33 %, 0.63 deg.
+// -0.43 to +0.46 %; on 10 particles (Courant 0.2) +0.26 %, 0.48 deg.
 struct OrbitCase {
   std::string scene;
   double re;
