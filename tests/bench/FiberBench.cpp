@@ -125,13 +125,13 @@ void aligned(int n) {
   const double due = jefferyTime(n, o.angle[from] * M_PI / 180, o.angle[to] * M_PI / 180);
   std::printf("%6d %8ld %10.1f %9.3f %9.3f %12.5f %12.5f %+10.2f%%  %s\n", n, s.steps, s.wallSeconds, o.angle[from],
               o.angle[to], taken, due, 100 * (taken / due - 1), s.status.c_str());
-  std::fflush(stdout);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   fibermps::keepLargeBuffersInHeap();
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // each row as its run ends, also into a file
   if (argc > 1 && std::string(argv[1]) == "--scatter") {
     std::vector<double> ratios;
     for (int a = 2; a < argc; ++a) ratios.push_back(std::atof(argv[a]));
