@@ -111,11 +111,13 @@ std::string describeScene(const LoadedScene& loaded) {
   if (!fibers.empty()) {
     out << " Fibers: " << fibers.size() << " of " << s.fibers.particlesPerFiber << " particles ("
         << p.count(ParticleKind::Fiber) << " fiber particles, density " << fibers.density
-        << " kg/m^3), rigid in the implicit viscous solve, Jeffery rotation with r_e = ";
-    if (std::isinf(fibers.equivalentAspectRatio))
-      out << "infinite (a line, lambda = 1)";
+        << " kg/m^3), rigid in the implicit viscous solve, ";
+    if (fibers.rotation == FiberRotation::ParticleFit)
+      out << "turned by the rigid fit to their particles' displacements (Eq. 12)";
+    else if (std::isinf(fibers.equivalentAspectRatio))
+      out << "Jeffery rotation with r_e = infinite (a line, lambda = 1)";
     else
-      out << fibers.equivalentAspectRatio;
+      out << "Jeffery rotation with r_e = " << fibers.equivalentAspectRatio;
     out << ", rigid stage in Bullet against " << loaded.geometry.wallSlabs.size() << " wall slabs (friction "
         << fibers.friction << ")" << (s.jeffery.enabled ? "; Jeffery tracker writes jeffery.csv and jeffery.svg" : "")
         << ".";

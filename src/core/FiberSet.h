@@ -20,11 +20,22 @@ struct Fiber {
   int contacts = 0;           // touching contact points with other fibers and walls
 };
 
+// How the rigid stage turns a fiber.
+enum class FiberRotation {
+  // Jeffery's equation for equivalentAspectRatio in the flow fitted around the fiber
+  // (mps/FiberAmbientFlow.h).
+  Jeffery,
+  // The paper's Eq. 11-12 as printed: the rotation of the rigid fit to the fiber's own
+  // particles' provisional displacements; no r_e enters.
+  ParticleFit,
+};
+
 // What the fibers of a scene are made of and how they meet the resin: the scene's
 // "fibers" keys, with the scene's defaults.
 struct FiberMaterial {
   double density = 2540.0;  // kg/m^3 (glass)
   double friction = 0.0;    // Coulomb coefficient in fiber contacts
+  FiberRotation rotation = FiberRotation::Jeffery;
   // Jeffery's equivalent aspect ratio r_e of every fiber (core/Jeffery.h): the rigid stage
   // turns a fiber at lambda(r_e); infinity is a line, lambda = 1, what the rigid fit of
   // Eq. 12 gives for particles on a line in a linear flow.

@@ -52,7 +52,7 @@ std::vector<std::string> FluidSolver::stages() const {
   if (clearsFibers()) names.push_back(stage::kFiberClearance);
   if (hasGravity()) names.push_back(stage::kGravity);
   names.push_back(stage::kPredictor);
-  if (fibers_) names.push_back(stage::kFiberFlow);
+  if (fitsFiberFlow()) names.push_back(stage::kFiberFlow);
   names.push_back(stage::kNumberDensity);
   if (findsFreeSurface_) names.push_back(stage::kFreeSurface);
   for (const char* name : {stage::kPressureAssemble, stage::kPressureSolve, stage::kCorrection}) names.push_back(name);
@@ -158,7 +158,7 @@ StepOutcome FluidSolver::step(double dt) {
       }
     }
   }
-  if (fibers_ && !fibers_->empty()) {  // the predictor's flow, before the correction's particle-scale noise
+  if (fitsFiberFlow() && !fibers_->empty()) {  // the predictor's flow, before the correction's particle-scale noise
     ScopedStageTimer t(timers_, stage::kFiberFlow);
     fiberAmbientFlow(wide, particles_, *fibers_, fiberFlow_);
   }

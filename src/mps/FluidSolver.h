@@ -92,6 +92,8 @@ class FluidSolver {
  private:
   void searchNeighbours();
   bool clearsFibers() const { return fibers_ && fibers_->clearance > 0.0; }
+  // Jeffery's rotation needs the flow around each fiber; the particle fit does not.
+  bool fitsFiberFlow() const { return fibers_ && fibers_->rotation == FiberRotation::Jeffery; }
   bool hasGravity() const { return settings_.gravity.squaredNorm() > 0.0; }
   // Number density and support_ at r*; false (with the diagnosis in problem) when the
   // predictor has thrown a particle out of the domain or produced non-finite positions.

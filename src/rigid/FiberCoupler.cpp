@@ -94,9 +94,10 @@ void FiberCoupler::apply(ParticleSet& particles, double dt, const std::vector<Am
     const double mass = fibers_.mass(fiber), inertia = fibers_.inertia(fiber);
     const Vec2 velocity = displacementSum_[f] / (fiber.count * dt);
     double angularVelocity = turnSum_[f] * fibers_.particleMass() / (inertia * dt);
-    // The rotation: Jeffery's equation in the flow around the fiber, integrated over the
-    // step; Eq. 12 on the fiber's own particles where no flow could be fitted.
-    if (f < flow.size() && flow[f].fitted)
+    // The rotation: Eq. 12 on the fiber's own particles, or (FiberRotation::Jeffery)
+    // Jeffery's equation in the flow around the fiber, integrated over the step, where that
+    // flow could be fitted.
+    if (fibers_.rotation == FiberRotation::Jeffery && f < flow.size() && flow[f].fitted)
       angularVelocity = jefferyRate(flow[f].gradient, lambda_).turn(fiber.angle, dt) / dt;
     // The force m (v' - v) / dt and torque I (omega' - omega) / dt, given as their impulse
     // over the step so that every Bullet substep starts from the target velocity.

@@ -127,6 +127,25 @@ TEST(FiberCoupler, TurnsByJefferysEquationInTheFlowAroundIt) {
   EXPECT_NEAR(jefferyRate(shear, shapeFactor(4.0)).at(M_PI / 6), -500.0 / 17 * (16 * 0.25 + 0.75), 1e-9);
 }
 
+// The paper's Eq. 11-12 as printed: the fiber turns with the rigid fit to its own
+// particles, whatever the flow fitted around it says.
+TEST(FiberCoupler, ParticleFitTurnsWithItsOwnParticlesNotTheFlowAroundIt) {
+  Mat2 shear;
+  shear << 0.0, 500.0, 0.0, 0.0;
+  Rig rig;
+  rig.fibers.rotation = FiberRotation::ParticleFit;
+  const Vec2 c(0.1e-3, 0.2e-3);
+  rig.add(4, c, 30.0);
+  FiberCoupler coupler(rig.fibers, {}, rig.domain);
+  const double omega = 120.0, dt = 1e-6;
+  for (std::size_t i = 0; i < rig.particles.size(); ++i) {
+    const Vec2 r = rig.particles.position[i] - c;
+    rig.particles.position[i] += dt * omega * Vec2(-r.y(), r.x());
+  }
+  coupler.apply(rig.particles, dt, {AmbientFlow{shear, true}});
+  EXPECT_NEAR(rig.fibers.fibers[0].angularVelocity, omega, 1e-9 * omega);  // Jeffery: -125 rad/s
+}
+
 // A rigidly rotating flow turns a fiber of any r_e at the fluid's rate.
 TEST(FiberCoupler, RigidRotationOfTheFlowAroundItTurnsItRigidly) {
   Mat2 rotation;

@@ -251,4 +251,31 @@ TEST(FiberPlacement, EquivalentAspectRatioKeys) {
   EXPECT_EQ(std::count(lever.begin(), lever.end(), '\n'), 1) << lever;
 }
 
+// rotation "particle_fit" (the paper's Eq. 11-12 as printed) has no r_e: it resolves to
+// "infinite", refuses a finite one, and its resolved scene reads back.
+TEST(FiberPlacement, ParticleFitRotationKeys) {
+  const auto load = [](const nlohmann::json& extra) {
+    nlohmann::json j = box();
+    j["fibers"] = {{"particles_per_fiber", 4}, {"explicit", {{{"center", {2.625e-3, 1.5e-3}}, {"angle_deg", 90}}}}};
+    j["fibers"].update(extra);
+    return loadSceneText(j.dump());
+  };
+  EXPECT_EQ(load(nlohmann::json::object()).geometry.fibers.rotation, FiberRotation::Jeffery);
+  const LoadedScene fit = load({{"rotation", "particle_fit"}});
+  ASSERT_TRUE(fit.ok()) << errors(fit);
+  EXPECT_EQ(fit.geometry.fibers.rotation, FiberRotation::ParticleFit);
+  EXPECT_TRUE(std::isinf(fit.geometry.fibers.equivalentAspectRatio));
+  EXPECT_NE(fit.scene.resolvedJson.find("\"rotation\": \"particle_fit\""), std::string::npos);
+  EXPECT_TRUE(loadSceneText(fit.scene.resolvedJson).ok());
+  EXPECT_TRUE(load({{"rotation", "particle_fit"}, {"equivalent_aspect_ratio", "infinite"}}).ok());
+
+  const std::string finite = errors(load({{"rotation", "particle_fit"}, {"equivalent_aspect_ratio", 10}}));
+  EXPECT_NE(finite.find("fibers.equivalent_aspect_ratio: found 10, but rotation \"particle_fit\""), std::string::npos)
+      << finite;
+  EXPECT_EQ(std::count(finite.begin(), finite.end(), '\n'), 1) << finite;
+  const std::string word = errors(load({{"rotation", "paper"}}));
+  EXPECT_NE(word.find("fibers.rotation: found \"paper\", expected one of \"jeffery\", \"particle_fit\""),
+            std::string::npos) << word;
+}
+
 }  // namespace fibermps

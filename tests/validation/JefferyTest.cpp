@@ -60,6 +60,37 @@ TEST(Jeffery, InfiniteAspectRatioTurnsLikeALineAndNeverFlips) {
   EXPECT_TRUE(o.flips.empty());
 }
 
+// The paper's Eq. 11-12 as printed (rotation "particle_fit"): the fiber turns with its own
+// particles, which the predictor moves as one rigid body in the resin, so it follows the
+// line only roughly: ahead of it in the first milliseconds, then behind, and never
+// flipping. Measured at Courant 0.19 / 0.2 / 0.21: largest error before 10 ms 3.84 / 3.90
+// / 3.85 deg, after it 1.32 / 1.63 / 1.65 deg, the angle at 0.05 s 3.60 / 3.77 / 3.94 deg
+// (the line: 2.29). No fitted flow: the stage is not run.
+TEST(Jeffery, ParticleFitTurnsDownNearTheLineAndNeverFlips) {
+  std::filesystem::path dir;
+  const RunSummary s = runSceneFile(sceneFile("jeffery_ar4.json"),
+                                    {"time.end=0.05", "fibers.rotation=\"particle_fit\"",
+                                     "fibers.equivalent_aspect_ratio=\"infinite\""},
+                                    dir);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  const Orbit o = readOrbit(dir / "jeffery.csv");
+  std::filesystem::remove_all(dir);
+  EXPECT_EQ(std::count(s.stages.begin(), s.stages.end(), "fiber flow"), 0);
+  double worstEarly = 0.0, worstLate = 0.0;
+  for (std::size_t k = 0; k < o.time.size(); ++k) {
+    const double error = std::abs(o.angle[k] - std::atan2(1.0, kShear * o.time[k]) * 180 / M_PI);
+    double& worst = o.time[k] < 0.01 ? worstEarly : worstLate;
+    worst = std::max(worst, error);
+  }
+  std::printf("particle fit: largest error %.2f deg before 10 ms, %.2f after; %.2f deg at 0.05 s\n", worstEarly,
+              worstLate, o.angle.back());
+  EXPECT_LT(worstEarly, 5.0);
+  EXPECT_LT(worstLate, 2.5);
+  EXPECT_LT(o.angle.back(), 5.0);
+  EXPECT_GT(*std::min_element(o.angle.begin(), o.angle.end()), 0.0);
+  EXPECT_TRUE(o.flips.empty());
+}
+
 // One whole period (two flips) for r_e = 4 and 10 with 4 particles, and r_e = 10 with 10:
 // the period within 3 % of 2 pi (r_e + 1/r_e) / gamma_dot and the angle on Eq. 16 within
 // 2 deg RMS from 90 degrees through both flips. The RMS of one run moves with its period
