@@ -188,20 +188,16 @@ void readFibers(JsonNode& top, FiberSpec& spec) {
       fibers.number("aspect_ratio", spec.particlesPerFiber, Range{1.0, 1e300, false, false}, "particles_per_fiber");
   spec.rotation = fibers.choiceOf<FiberRotation>(
       "rotation", defaults.rotation, {{"jeffery", FiberRotation::Jeffery}, {"particle_fit", FiberRotation::ParticleFit}});
-  if (spec.rotation == FiberRotation::Jeffery) {
-    spec.equivalentAspectRatio = fibers.numberOrInfinite("equivalent_aspect_ratio",
-                                                         cylinderEquivalentAspectRatio(spec.aspectRatio),
-                                                         Range{1.0, 1e300, false, false}, "a cylinder's of aspect_ratio");
-  } else {
-    // The rigid fit to a line of particles in a linear flow is Jeffery's r_e = infinity:
-    // the analyses compare with that.
-    spec.equivalentAspectRatio = fibers.numberOrInfinite("equivalent_aspect_ratio", INFINITY,
-                                                         Range{1.0, 1e300, false, false}, "\"infinite\" with particle_fit");
-    if (!std::isinf(spec.equivalentAspectRatio))
-      fibers.error("equivalent_aspect_ratio", "found " + formatNumber(spec.equivalentAspectRatio) +
-                                                  ", but rotation \"particle_fit\" turns a fiber by the fit to its own "
-                                                  "particles, where no r_e enters: give \"infinite\" or rotation \"jeffery\"");
-  }
+  // The particle fit has no r_e; a rigid fit to a line of particles in a linear flow is
+  // Jeffery's r_e = infinity, which the analyses compare with.
+  const bool jeffery = spec.rotation == FiberRotation::Jeffery;
+  spec.equivalentAspectRatio = fibers.numberOrInfinite(
+      "equivalent_aspect_ratio", jeffery ? cylinderEquivalentAspectRatio(spec.aspectRatio) : INFINITY,
+      Range{1.0, 1e300, false, false}, jeffery ? "a cylinder's of aspect_ratio" : "\"infinite\" with particle_fit");
+  if (!jeffery && !std::isinf(spec.equivalentAspectRatio))
+    fibers.error("equivalent_aspect_ratio", "found " + formatNumber(spec.equivalentAspectRatio) +
+                                                ", but rotation \"particle_fit\" turns a fiber by the fit to its own "
+                                                "particles, where no r_e enters: give \"infinite\" or rotation \"jeffery\"");
   fibers.retired("hydrodynamic_lever", "fibers turn by Jeffery's equation with \"equivalent_aspect_ratio\"");
   spec.clearance = fibers.number("fluid_clearance", defaults.clearance, Range::closed(0.0, 0.8));
   for (JsonNode& f : fibers.objects("explicit", false)) {

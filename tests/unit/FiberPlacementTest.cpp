@@ -212,39 +212,44 @@ TEST(FiberPlacement, WallSlabsReachPastTheirEndsOnlyWhereThatStaysInTheWall) {
 }  // namespace fibermps
 
 namespace fibermps {
+namespace {
+
+// The box with one 4-particle fiber, its "fibers" section extended by extra.
+LoadedScene loadWithFiberKeys(const nlohmann::json& extra) {
+  nlohmann::json j = box();
+  j["fibers"] = {{"particles_per_fiber", 4}, {"explicit", {{{"center", {2.625e-3, 1.5e-3}}, {"angle_deg", 90}}}}};
+  j["fibers"].update(extra);
+  return loadSceneText(j.dump());
+}
+
+}  // namespace
 
 // The rotation model's keys: r_e defaults to a cylinder's of fibers.aspect_ratio (itself
 // particles_per_fiber by default), takes a number >= 1 or "infinite", and the retired
 // lever key is refused with a pointer to its replacement.
 TEST(FiberPlacement, EquivalentAspectRatioKeys) {
-  const auto load = [](const nlohmann::json& extra) {
-    nlohmann::json j = box();
-    j["fibers"] = {{"particles_per_fiber", 4}, {"explicit", {{{"center", {2.625e-3, 1.5e-3}}, {"angle_deg", 90}}}}};
-    j["fibers"].update(extra);
-    return loadSceneText(j.dump());
-  };
-  const LoadedScene plain = load(nlohmann::json::object());
+  const LoadedScene plain = loadWithFiberKeys(nlohmann::json::object());
   ASSERT_TRUE(plain.ok()) << errors(plain);
   EXPECT_NEAR(plain.geometry.fibers.equivalentAspectRatio, cylinderEquivalentAspectRatio(4.0), 1e-12);
-  const LoadedScene real = load({{"aspect_ratio", 50}});
+  const LoadedScene real = loadWithFiberKeys({{"aspect_ratio", 50}});
   ASSERT_TRUE(real.ok()) << errors(real);
   EXPECT_NEAR(real.geometry.fibers.equivalentAspectRatio, cylinderEquivalentAspectRatio(50.0), 1e-12);
   EXPECT_EQ(real.geometry.particles.count(ParticleKind::Fiber), 4u);  // still 4 particles long
-  const LoadedScene set = load({{"equivalent_aspect_ratio", 10}});
+  const LoadedScene set = loadWithFiberKeys({{"equivalent_aspect_ratio", 10}});
   ASSERT_TRUE(set.ok()) << errors(set);
   EXPECT_DOUBLE_EQ(set.geometry.fibers.equivalentAspectRatio, 10.0);
-  const LoadedScene line = load({{"equivalent_aspect_ratio", "infinite"}});
+  const LoadedScene line = loadWithFiberKeys({{"equivalent_aspect_ratio", "infinite"}});
   ASSERT_TRUE(line.ok()) << errors(line);
   EXPECT_TRUE(std::isinf(line.geometry.fibers.equivalentAspectRatio));
   EXPECT_NE(line.scene.resolvedJson.find("\"equivalent_aspect_ratio\": \"infinite\""), std::string::npos);
   EXPECT_TRUE(loadSceneText(line.scene.resolvedJson).ok());  // the resolved scene reads back
 
-  const std::string low = errors(load({{"equivalent_aspect_ratio", 0.5}}));
+  const std::string low = errors(loadWithFiberKeys({{"equivalent_aspect_ratio", 0.5}}));
   EXPECT_NE(low.find("fibers.equivalent_aspect_ratio: found 0.5, expected a number >= 1 or \"infinite\""),
             std::string::npos) << low;
-  const std::string word = errors(load({{"equivalent_aspect_ratio", "huge"}}));
+  const std::string word = errors(loadWithFiberKeys({{"equivalent_aspect_ratio", "huge"}}));
   EXPECT_NE(word.find("fibers.equivalent_aspect_ratio: found \"huge\""), std::string::npos) << word;
-  const std::string lever = errors(load({{"hydrodynamic_lever", 0.06}}));
+  const std::string lever = errors(loadWithFiberKeys({{"hydrodynamic_lever", 0.06}}));
   EXPECT_NE(lever.find("fibers.hydrodynamic_lever: is no longer a scene key; fibers turn by Jeffery's equation with "
                        "\"equivalent_aspect_ratio\""),
             std::string::npos) << lever;
@@ -254,26 +259,20 @@ TEST(FiberPlacement, EquivalentAspectRatioKeys) {
 // rotation "particle_fit" (the paper's Eq. 11-12 as printed) has no r_e: it resolves to
 // "infinite", refuses a finite one, and its resolved scene reads back.
 TEST(FiberPlacement, ParticleFitRotationKeys) {
-  const auto load = [](const nlohmann::json& extra) {
-    nlohmann::json j = box();
-    j["fibers"] = {{"particles_per_fiber", 4}, {"explicit", {{{"center", {2.625e-3, 1.5e-3}}, {"angle_deg", 90}}}}};
-    j["fibers"].update(extra);
-    return loadSceneText(j.dump());
-  };
-  EXPECT_EQ(load(nlohmann::json::object()).geometry.fibers.rotation, FiberRotation::Jeffery);
-  const LoadedScene fit = load({{"rotation", "particle_fit"}});
+  EXPECT_EQ(loadWithFiberKeys(nlohmann::json::object()).geometry.fibers.rotation, FiberRotation::Jeffery);
+  const LoadedScene fit = loadWithFiberKeys({{"rotation", "particle_fit"}});
   ASSERT_TRUE(fit.ok()) << errors(fit);
   EXPECT_EQ(fit.geometry.fibers.rotation, FiberRotation::ParticleFit);
   EXPECT_TRUE(std::isinf(fit.geometry.fibers.equivalentAspectRatio));
   EXPECT_NE(fit.scene.resolvedJson.find("\"rotation\": \"particle_fit\""), std::string::npos);
   EXPECT_TRUE(loadSceneText(fit.scene.resolvedJson).ok());
-  EXPECT_TRUE(load({{"rotation", "particle_fit"}, {"equivalent_aspect_ratio", "infinite"}}).ok());
+  EXPECT_TRUE(loadWithFiberKeys({{"rotation", "particle_fit"}, {"equivalent_aspect_ratio", "infinite"}}).ok());
 
-  const std::string finite = errors(load({{"rotation", "particle_fit"}, {"equivalent_aspect_ratio", 10}}));
+  const std::string finite = errors(loadWithFiberKeys({{"rotation", "particle_fit"}, {"equivalent_aspect_ratio", 10}}));
   EXPECT_NE(finite.find("fibers.equivalent_aspect_ratio: found 10, but rotation \"particle_fit\""), std::string::npos)
       << finite;
   EXPECT_EQ(std::count(finite.begin(), finite.end(), '\n'), 1) << finite;
-  const std::string word = errors(load({{"rotation", "paper"}}));
+  const std::string word = errors(loadWithFiberKeys({{"rotation", "paper"}}));
   EXPECT_NE(word.find("fibers.rotation: found \"paper\", expected one of \"jeffery\", \"particle_fit\""),
             std::string::npos) << word;
 }
