@@ -58,9 +58,14 @@ class JefferyObserver : public RunObserver {
     tracker_.sample(now.time, now.fibers);
     return false;
   }
+  // A file it cannot write now is tried again, and named, when the run ends.
+  void atFrame(const std::filesystem::path& dir) override {
+    std::vector<std::string> failures;
+    writeFiles(dir, failures);
+  }
   void finish(const RunMoment& now, bool, const std::filesystem::path& dir, RunSummary& summary,
               std::vector<std::string>& failures) override {
-    writeAll(dir, {{"jeffery.csv", tracker_.csv()}, {"jeffery.svg", tracker_.svg()}}, failures);
+    writeFiles(dir, failures);
     summary.jefferyPeriods.clear();
     summary.jefferyAspectRatios.clear();
     for (std::size_t f = 0; f < now.fibers.size(); ++f) {
@@ -72,6 +77,10 @@ class JefferyObserver : public RunObserver {
   void loadState(StateReader& in) override { tracker_.loadState(in); }
 
  private:
+  void writeFiles(const std::filesystem::path& dir, std::vector<std::string>& failures) const {
+    writeAll(dir, {{"jeffery.csv", tracker_.csv()}, {"jeffery.svg", tracker_.svg()}}, failures);
+  }
+
   double shearRate_;
   JefferyTracker tracker_;
 };

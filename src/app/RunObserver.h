@@ -39,6 +39,9 @@ class RunObserver {
   virtual bool afterStep(const RunMoment&) { return false; }
   // Point data it adds to a frame of this state.
   virtual void addFrameFields(const ParticleSet&, const FiberSet&, std::vector<NamedField>&) {}
+  // After each frame is written: files it keeps current while the run goes on, so that a
+  // run killed before its end still leaves them up to its last frame.
+  virtual void atFrame(const std::filesystem::path& dir) { (void)dir; }
   // The share of the run done, when it knows better than time / end; -1 otherwise.
   virtual double progress(const ParticleSet&) const { return -1.0; }
   // The run stops at `now`; complete: it reached its end or its stop condition. Writes

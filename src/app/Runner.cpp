@@ -315,6 +315,7 @@ class RunLoop {
     frames_->write(state, time, fields, writesPnd_ ? &framePnd_ : nullptr);
     if (fiberFrames_) fiberFrames_->write(fibers, time);
     summary_.framesWritten = frames_->framesWritten();
+    for (const auto& observer : observers_) observer->atFrame(dir_);
   }
 
   // Everything the loop carries from step to step; a checkpoint holds it (and the scene).

@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <fstream>
 #include <thread>
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <nlohmann/json.hpp>
@@ -196,6 +199,45 @@ TEST_F(Cli, UnstableRunExitsWith3WithDiagnosisAndLastGoodFrame) {
   EXPECT_NE(read(log).find("exceeds stability.max_pnd_ratio"), std::string::npos) << read(log);
   EXPECT_TRUE(fs::exists(out / "frames/frame_000000.vtp"));
   EXPECT_NE(read(out / "summary.json").find("\"status\": \"unstable\""), std::string::npos);
+}
+
+// A run killed outright (out of memory, kill -9) still leaves jeffery.csv up to its last
+// frame: the file is rewritten with every frame, not only when the run ends.
+TEST_F(Cli, KilledJefferyRunKeepsItsAnglesToTheLastFrame) {
+  const fs::path out = dir / "out";
+  const std::string scenePath = std::string(FIBERMPS_SCENES_DIR) + "/jeffery_ar4.json";
+  std::vector<std::string> args = {FIBERMPS_BINARY, "run", scenePath, "--quiet", "--threads", "1", "--set",
+                                   "time.end=1", "--set", "output.every=0.0005", "--out", out.string()};
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+  // Frame 2 exists only after frame 1 and everything written with it.
+  const fs::path second = out / "frames" / "frame_000002.vtp";
+  for (int i = 0; i < 1200 && !fs::exists(second); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const bool reached = fs::exists(second);
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(reached) << read(log);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed: " << read(log);
+  EXPECT_FALSE(fs::exists(out / "summary.json"));  // it never reached its end
+  std::ifstream csv(out / "jeffery.csv");
+  ASSERT_TRUE(csv) << "no jeffery.csv after a killed run";
+  std::string line, last;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("time", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(csv, line)) last = line, ++rows;
+  ASSERT_GT(rows, 0);
+  EXPECT_GE(std::stod(last), 0.0005 - 1e-12) << "the angles stop before frame 1: " << last;
+  EXPECT_TRUE(fs::exists(out / "jeffery.svg"));
 }
 
 TEST_F(Cli, CheckpointAndResume) {
