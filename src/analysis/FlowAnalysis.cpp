@@ -132,4 +132,18 @@ void FlowAnalysis::loadState(StateReader& in) {
   gradientFor_ = 0;
 }
 
+std::vector<NamedField> fiberFlowFields(const FiberSet& fibers, const std::vector<AmbientFlow>& flow) {
+  const std::size_t n = fibers.size();
+  std::vector<NamedField> out = {{"flow_shear_rate", std::vector<double>(n, 0.0), "1/s"},
+                                 {"flow_vorticity", std::vector<double>(n, 0.0), "1/s"},
+                                 {"flow_fitted", std::vector<double>(n, 0.0), "1"}};
+  for (std::size_t f = 0; f < n && f < flow.size(); ++f) {
+    if (!flow[f].fitted) continue;
+    out[0].values[f] = shearRate(flow[f].gradient);
+    out[1].values[f] = vorticity(flow[f].gradient);
+    out[2].values[f] = 1.0;
+  }
+  return out;
+}
+
 }  // namespace fibermps

@@ -10,6 +10,7 @@
 #include "analysis/OrientationModel.h"
 #include "core/CellGrid.h"
 #include "core/FiberSet.h"
+#include "core/Jeffery.h"
 #include "core/NamedField.h"
 #include "core/StageTimers.h"
 #include "mps/VelocityGradient.h"
@@ -22,6 +23,12 @@ struct FlowAnalysisSpec {
   double injectionSpeed = 0.0;      // for relative_speed
   bool needed() const { return model.enabled || !fields.empty(); }
 };
+
+// The flow each fiber's Jeffery rotation was computed from in the last step (the fitted
+// gradient, mps/FiberAmbientFlow.h), as fiber-frame cell data: flow_shear_rate
+// sqrt(2 E:E) and flow_vorticity dv/dx - du/dy (1/s, as the particle fields), and
+// flow_fitted (1 where a flow was fitted; 0 with both rates 0 where it was not, and at t = 0).
+std::vector<NamedField> fiberFlowFields(const FiberSet& fibers, const std::vector<AmbientFlow>& flow);
 
 class FlowAnalysis {
  public:

@@ -11,6 +11,7 @@
 #include <sys/resource.h>
 
 #include "core/StageNames.h"
+#include "analysis/FlowAnalysis.h"
 #include "app/Observers.h"
 #include "app/ProgressLine.h"
 #include "app/Simulation.h"
@@ -313,7 +314,9 @@ class RunLoop {
     std::vector<NamedField> fields;
     for (const auto& observer : observers_) observer->addFrameFields(state, fibers, fields);
     frames_->write(state, time, fields, writesPnd_ ? &framePnd_ : nullptr);
-    if (fiberFrames_) fiberFrames_->write(fibers, time);
+    if (fiberFrames_)
+      fiberFrames_->write(fibers, time,
+                          solver_.fitsFiberFlow() ? fiberFlowFields(fibers, solver_.fiberFlow()) : std::vector<NamedField>{});
     summary_.framesWritten = frames_->framesWritten();
     for (const auto& observer : observers_) observer->atFrame(dir_);
   }

@@ -13,7 +13,8 @@
 #include <vtkSmartPointer.h>
 
 namespace fibermps {
-void writeFibersVtp(const FiberSet& fibers, const std::string& path, double time) {
+void writeFibersVtp(const FiberSet& fibers, const std::string& path, double time,
+                    const std::vector<NamedField>& extra) {
   const std::size_t n = fibers.size();
   auto points = vtkSmartPointer<vtkPoints>::New();
   points->SetDataTypeToDouble();
@@ -46,13 +47,16 @@ void writeFibersVtp(const FiberSet& fibers, const std::string& path, double time
   addScalarArray<vtkDoubleArray>(cells, field, "angular_velocity", "rad/s", n,
                                  [&](std::size_t k) { return f[k].angularVelocity; });
   addScalarArray<vtkIntArray>(cells, field, "contacts", "1", n, [&](std::size_t k) { return f[k].contacts; });
+  for (const NamedField& e : extra)
+    addScalarArray<vtkDoubleArray>(cells, field, e.name.c_str(), e.unit.c_str(), n,
+                                   [&](std::size_t k) { return e.values[k]; });
   writePolyDataFile(poly, path);
 }
 
 FiberFrameWriter::FiberFrameWriter(std::string outputDir) : series_(std::move(outputDir), "fibers", "fibers") {}
 
-void FiberFrameWriter::write(const FiberSet& fibers, double time) {
-  writeFibersVtp(fibers, series_.nextPath(), time);
+void FiberFrameWriter::write(const FiberSet& fibers, double time, const std::vector<NamedField>& extra) {
+  writeFibersVtp(fibers, series_.nextPath(), time, extra);
   series_.added(time);
 }
 

@@ -84,6 +84,8 @@ class FluidSolver {
   // The flow around each fiber in the last step's viscous predictor, for the rigid stage's
   // Jeffery rotation (mps/FiberAmbientFlow.h); empty without fibers.
   const std::vector<AmbientFlow>& fiberFlow() const { return fiberFlow_; }
+  // Jeffery's rotation needs the flow around each fiber; the particle fit does not.
+  bool fitsFiberFlow() const { return fibers_ && fibers_->rotation == FiberRotation::Jeffery; }
   void setFibers(const FiberSet* fibers) {
     fibers_ = fibers;
     implicitViscosity_.setFibers(fibers, settings_.fluid.density, settings_.gravity);
@@ -92,8 +94,6 @@ class FluidSolver {
  private:
   void searchNeighbours();
   bool clearsFibers() const { return fibers_ && fibers_->clearance > 0.0; }
-  // Jeffery's rotation needs the flow around each fiber; the particle fit does not.
-  bool fitsFiberFlow() const { return fibers_ && fibers_->rotation == FiberRotation::Jeffery; }
   bool hasGravity() const { return settings_.gravity.squaredNorm() > 0.0; }
   // Number density and support_ at r*; false (with the diagnosis in problem) when the
   // predictor has thrown a particle out of the domain or produced non-finite positions.

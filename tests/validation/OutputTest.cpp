@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -88,7 +89,8 @@ TEST_F(Output, ParticleFramesCarryTheirTimeUnitsAndTrueNumberDensity) {
 TEST_F(Output, FiberFramesHaveEveryArrayAndUnitDirections) {
   const vtkSmartPointer<vtkPolyData> first = readVtp(dir_ / "fibers" / "fibers_000000.vtp");
   EXPECT_EQ(first->GetNumberOfLines(), 0);  // the fill starts without fibers
-  for (const char* name : {"fiber_id", "angle", "direction", "a11", "a12", "angular_velocity", "contacts"})
+  for (const char* name : {"fiber_id", "angle", "direction", "a11", "a12", "angular_velocity", "contacts",
+                           "flow_shear_rate", "flow_vorticity", "flow_fitted"})
     EXPECT_NE(first->GetCellData()->GetArray(name), nullptr) << name;
   const vtkSmartPointer<vtkPolyData> last = readVtp(lastFile(dir_ / "fibers"));
   ASSERT_GT(last->GetNumberOfLines(), 0);
@@ -102,6 +104,43 @@ TEST_F(Output, FiberFramesHaveEveryArrayAndUnitDirections) {
     const double folded = angle->GetValue(f) * M_PI / 180;
     EXPECT_NEAR(d[0] * std::sin(folded) - d[1] * std::cos(folded), 0.0, 1e-9) << "fiber " << f;
   }
+}
+
+// The flow each fiber turned in (the fit around it, mps/FiberAmbientFlow.h) is in the
+// fiber frames: in the 500 1/s shear box of jeffery_ar4 it reads 500 1/s of shear and
+// -500 1/s of vorticity within 2 % in every frame after the first (measured: 0.03-1.1 %);
+// a transposed or unfitted gradient fails. The paper's particle fit fits no flow and
+// writes none.
+TEST(FiberFrames, CarryTheFlowEachFiberTurnedIn) {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() / "fibermps_fiber_flow_frames";
+  const RunSummary s = testing::runSceneFile(testing::sceneFile("jeffery_ar4.json"), {"time.end=0.006"}, dir);
+  ASSERT_EQ(s.status, "ok") << s.message;
+  for (int k = 0; k <= 5; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "fibers_%06d.vtp", k);
+    const vtkSmartPointer<vtkPolyData> frame = readVtp(dir / "fibers" / name);
+    auto* shear = vtkDoubleArray::SafeDownCast(frame->GetCellData()->GetArray("flow_shear_rate"));
+    auto* vorticity = vtkDoubleArray::SafeDownCast(frame->GetCellData()->GetArray("flow_vorticity"));
+    auto* fitted = vtkDoubleArray::SafeDownCast(frame->GetCellData()->GetArray("flow_fitted"));
+    ASSERT_TRUE(shear && vorticity && fitted) << name;
+    ASSERT_EQ(shear->GetNumberOfTuples(), 1) << name;
+    EXPECT_NE(frame->GetFieldData()->GetAbstractArray("flow_shear_rate_unit"), nullptr);
+    if (k == 0) {  // no step yet, no flow
+      EXPECT_EQ(fitted->GetValue(0), 0.0);
+      continue;
+    }
+    EXPECT_EQ(fitted->GetValue(0), 1.0) << name;
+    EXPECT_NEAR(shear->GetValue(0), 500.0, 10.0) << name;
+    EXPECT_NEAR(vorticity->GetValue(0), -500.0, 10.0) << name;
+  }
+  const RunSummary fit = testing::runSceneFile(
+      testing::sceneFile("jeffery_ar4.json"),
+      {"time.end=0.0012", "fibers.rotation=\"particle_fit\"", "fibers.equivalent_aspect_ratio=\"infinite\""}, dir);
+  ASSERT_EQ(fit.status, "ok") << fit.message;
+  const vtkSmartPointer<vtkPolyData> frame = readVtp(dir / "fibers" / "fibers_000001.vtp");
+  EXPECT_EQ(frame->GetCellData()->GetArray("flow_shear_rate"), nullptr);
+  EXPECT_NE(frame->GetCellData()->GetArray("angular_velocity"), nullptr);
+  std::filesystem::remove_all(dir);
 }
 
 // tools/paraview/render.py under xvfb-run with Debian's pvpython. Debian 12's
