@@ -1,6 +1,7 @@
 #include "linear/GraphBisection.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fibermps {
 namespace {
@@ -39,6 +40,10 @@ void search(const SparseMatrix& A, int start, int stamp, std::vector<int>& mark,
 
 }  // namespace
 
+int BisectionLimits::separatorLimit(int n) const {
+  return std::max(maxSeparator, static_cast<int>(separatorPerRootUnknown * std::sqrt(static_cast<double>(n))));
+}
+
 Bisection bisectByLevels(const SparseMatrix& A, const BisectionLimits& limits) {
   Bisection cut;
   const int n = static_cast<int>(A.cols());
@@ -70,12 +75,13 @@ Bisection bisectByLevels(const SparseMatrix& A, const BisectionLimits& limits) {
   // fill per unknown differs between the parts, by up to 2.5 times in the T-bifurcation,
   // and the levels' widths did not predict it).
   const double othersWork = others;
+  const int maxSeparator = limits.separatorLimit(n);
   int best = -1;
   double bestCost = 0.0;
   for (int k = 1; k + 1 < levels; ++k) {
     const int before = s.levelStart[k], separator = s.levelStart[k + 1] - before;
     const int after = size - before - separator;
-    if (separator > limits.maxSeparator) continue;
+    if (separator > maxSeparator) continue;
     // The other components fill the smaller part first.
     const int larger = std::max({before, after, (before + after + others + 1) / 2});
     if (before + after + others - larger < limits.minShare * n) continue;

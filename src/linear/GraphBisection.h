@@ -20,7 +20,14 @@ struct Bisection {
 
 struct BisectionLimits {
   double minShare = 0.3;   // each part holds at least this fraction of the unknowns
-  int maxSeparator = 200;  // the separator becomes a dense block of this size at most
+  // The separator becomes a dense block: at most maxSeparator unknowns, or
+  // separatorPerRootUnknown x sqrt(n) in a larger matrix. The block costs about s^3 and a 2D
+  // matrix's factor about n^1.5, so a bound that grows as sqrt(n) keeps the block's share;
+  // a fixed bound left the 1e5-particle mold without a balanced cut (a level across its
+  // wider channels holds about 600 unknowns).
+  int maxSeparator = 200;
+  double separatorPerRootUnknown = 2.0;
+  int separatorLimit(int n) const;
   // How much more the first part costs per unknown than the second: the parts are
   // balanced by firstWeight x (first part's unknowns) against the second's.
   double firstWeight = 1.0;

@@ -91,8 +91,22 @@ TEST(GraphBisection, LeavesAGraphWithoutASmallSeparatorWhole) {
   EXPECT_FALSE(bisectByLevels(dense).found());
   // A square 100 x 100 is cut only when its separator may hold 200 unknowns or more.
   const SparseMatrix square = particleMatrix(100, 100, [](int, int) { return true; }, 2);
-  EXPECT_FALSE(bisectByLevels(square, {0.3, 100}).found());
-  EXPECT_TRUE(bisectByLevels(square, {0.3, 400}).found());
+  EXPECT_FALSE(bisectByLevels(square, {0.3, 100, 0.0}).found());
+  EXPECT_TRUE(bisectByLevels(square, {0.3, 400, 0.0}).found());
+}
+
+// A channel 120 points wide: a level across it holds about 240 unknowns, over the fixed
+// bound of 200, and the bound that grows as sqrt(n) (2 sqrt(72 000) = 536) admits the
+// balanced cut in its middle.
+TEST(GraphBisection, CutsAWideChannelWithTheBoundThatGrowsWithTheMatrix) {
+  const SparseMatrix A = particleMatrix(600, 120, [](int, int) { return true; }, 3);
+  EXPECT_EQ(BisectionLimits{}.separatorLimit(static_cast<int>(A.rows())), 536);
+  EXPECT_FALSE(bisectByLevels(A, {0.3, 200, 0.0}).found());
+  const Bisection cut = bisectByLevels(A);
+  ASSERT_TRUE(cut.found());
+  EXPECT_GT(cut.count[2], 200);
+  EXPECT_LE(cut.count[2], 400);
+  EXPECT_GE(std::min(cut.count[0], cut.count[1]), 0.45 * A.rows());
 }
 
 TEST(DirectSolver, CutFactorSolvesAsOneFactorDoes) {
