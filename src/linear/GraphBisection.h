@@ -22,9 +22,9 @@ struct BisectionLimits {
   double minShare = 0.3;   // each part holds at least this fraction of the unknowns
   // The separator becomes a dense block: at most maxSeparator unknowns, or
   // separatorPerRootUnknown x sqrt(n) in a larger matrix. The block costs about s^3 and a 2D
-  // matrix's factor about n^1.5, so a bound that grows as sqrt(n) keeps the block's share;
-  // a fixed bound left the 1e5-particle mold without a balanced cut (a level across its
-  // wider channels holds about 600 unknowns).
+  // matrix's factor about n^1.5, so a bound that grows as sqrt(n) keeps the block's share
+  // while a balanced level stays admissible as the domain widens (across the 1e5-particle
+  // mold's wider channels a level holds about 600 unknowns).
   int maxSeparator = 200;
   double separatorPerRootUnknown = 2.0;
   int separatorLimit(int n) const;
