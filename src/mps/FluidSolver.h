@@ -82,7 +82,8 @@ class FluidSolver {
   // particles' own pnd is the last step's at r*, and 0 for particles inserted since).
   void numberDensityOf(const ParticleSet& state, std::vector<double>& pnd) const;
   // The flow around each fiber in the last step's viscous predictor, for the rigid stage's
-  // Jeffery rotation (mps/FiberAmbientFlow.h); empty without fibers.
+  // Jeffery rotation (mps/FiberAmbientFlow.h); empty without fibers and with the particle
+  // fit, which fits no flow (fitsFiberFlow).
   const std::vector<AmbientFlow>& fiberFlow() const { return fiberFlow_; }
   // Jeffery's rotation needs the flow around each fiber; the particle fit does not.
   bool fitsFiberFlow() const { return fibers_ && fibers_->rotation == FiberRotation::Jeffery; }
